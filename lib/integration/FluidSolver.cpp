@@ -1,0 +1,252 @@
+#include "integration/FluidSolver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+constexpr std::uint8_t fluidType = static_cast<std::uint8_t>(ParticleType::fluid);
+
+} // namespace
+
+template <int D>
+FluidSolver<D>::FluidSolver(ParticleSet<D> particles, const PhysicsParameters<D>& prm, const Schemes& schemes,
+                            const ViscositySettings& viscosity, const DomainBox<D>& domain, Real maxCo)
+    : P_(std::move(particles)), prm_(prm), eos_{prm.rho0, prm.gamma, prm.B, prm.c0},
+      scheme_(schemes.timeScheme), laminar_(viscosity.type == ViscosityType::laminar), maxCo_(maxCo),
+      domain_(domain) {
+    model_ = makeForceModel<D>(schemes, viscosity, prm_);
+    if (!model_) throw std::logic_error("FluidSolver: no force model for these schemes");
+    // The cells are a little wider than the kernel support so that the corrector of the
+    // symplectic scheme, evaluated after a half-step move, can reuse the step's one sort.
+    skin_ = Real(0.05) * prm_.h;
+    grid_.setup(domain_.lo, domain_.hi, model_->support() + skin_);
+}
+
+template <int D>
+Real FluidSolver<D>::mass() const {
+    Real m = 0;
+    for (Real mi : P_.mass) m += mi;
+    return m;
+}
+
+template <int D>
+void FluidSolver<D>::excludeOutside() {
+    const std::size_t n = P_.size();
+    std::size_t k = 0;
+    const bool verlet = !vPrev_.empty();
+    lastExcluded_ = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!domain_.contains(P_.x[i])) {
+            excluded_.push_back(P_.id[i]);
+            ++lastExcluded_;
+            continue;
+        }
+        if (k != i) {
+            P_.x[k] = P_.x[i];
+            P_.v[k] = P_.v[i];
+            P_.rho[k] = P_.rho[i];
+            P_.mass[k] = P_.mass[i];
+            P_.h[k] = P_.h[i];
+            P_.type[k] = P_.type[i];
+            P_.id[k] = P_.id[i];
+            P_.level[k] = P_.level[i];
+            if (verlet) {
+                vPrev_[k] = vPrev_[i];
+                rhoPrev_[k] = rhoPrev_[i];
+            }
+        }
+        ++k;
+    }
+    if (k != n) {
+        P_.resize(k);
+        if (verlet) {
+            vPrev_.resize(k);
+            rhoPrev_.resize(k);
+        }
+    }
+}
+
+template <int D>
+void FluidSolver<D>::sortByCell() {
+    grid_.sort(P_.x, perm_);
+    std::vector<Vec<D>> sv;
+    std::vector<Real> sr;
+    applyPermutation(P_.x, perm_, sv);
+    applyPermutation(P_.v, perm_, sv);
+    applyPermutation(P_.rho, perm_, sr);
+    applyPermutation(P_.mass, perm_, sr);
+    applyPermutation(P_.h, perm_, sr);
+    std::vector<std::uint8_t> st;
+    applyPermutation(P_.type, perm_, st);
+    std::vector<std::int64_t> si;
+    applyPermutation(P_.id, perm_, si);
+    std::vector<std::int8_t> sl;
+    applyPermutation(P_.level, perm_, sl);
+    if (!vPrev_.empty()) {
+        applyPermutation(vPrev_, perm_, sv);
+        applyPermutation(rhoPrev_, perm_, sr);
+    }
+    if (xStart_.size() == P_.size()) {   // a re-sort in the middle of a step
+        applyPermutation(xStart_, perm_, sv);
+        applyPermutation(vStart_, perm_, sv);
+        applyPermutation(rhoStart_, perm_, sr);
+    }
+    Real vmax2 = 0;
+    for (std::size_t i = 0; i < P_.size(); ++i) vmax2 = std::max(vmax2, norm2(P_.v[i]));
+    maxSpeedAtSort_ = std::sqrt(vmax2);
+}
+
+template <int D>
+void FluidSolver<D>::updatePressure() {
+    const std::size_t n = P_.size();
+    p_.resize(n);
+    c_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        p_[i] = eos_.pressure(P_.rho[i]);
+        c_[i] = eos_.soundSpeed(P_.rho[i]);
+    }
+}
+
+template <int D>
+void FluidSolver<D>::evaluate() {
+    updatePressure();
+    model_->evaluate(ForceInput<D>{P_, p_, c_, grid_, prm_}, f_);
+}
+
+template <int D>
+Real FluidSolver<D>::prepareStep() {
+    const auto t0 = Clock::now();
+    xStart_.clear();   // no step in progress: a sort reorders the particles only
+    excludeOutside();
+    sortByCell();
+    const auto t1 = Clock::now();
+    evaluate();
+    const auto t2 = Clock::now();
+    t_.neighbours += seconds(t0, t1);
+    t_.interactions += seconds(t1, t2);
+
+    // Variable time step (Monaghan & Kos 1999, as in DualSPHysics):
+    //   dt_f = min sqrt(h / |a_i|),  dt_cv = h / (max c_i + max_ij |h v_ij.x_ij/(r^2+eta^2)|),
+    //   dt = maxCo min(dt_f, dt_cv); laminar viscosity adds dt_nu = 0.125 h^2 / nu (Morris 1997).
+    const Real h = prm_.h;
+    const Real inf = std::numeric_limits<Real>::infinity();
+    const Real dtF = f_.maxAcc > 0 ? std::sqrt(h / f_.maxAcc) : inf;
+    const Real dtCv = h / (f_.maxSound + f_.maxMu);
+    Real dt = maxCo_ * std::min(dtF, dtCv);
+    if (laminar_) dt = std::min(dt, Real(0.125) * h * h / prm_.nu);
+    return dt;
+}
+
+template <int D>
+void FluidSolver<D>::advance(Real dt) {
+    const auto t0 = Clock::now();
+    xStart_ = P_.x;
+    vStart_ = P_.v;
+    rhoStart_ = P_.rho;
+    if (scheme_ == TimeScheme::symplectic)
+        advanceSymplectic(dt);
+    else
+        advanceVerlet(dt);
+    t_.integration += seconds(t0, Clock::now());
+}
+
+// Symplectic position-Verlet scheme (Leimkuhler 1996; DualSPHysics' form):
+//   predictor: rho, v to t+dt/2 with the derivatives at t; x += dt/2 v^n;
+//   corrector: v^(n+1) = v^n + dt a^(n+1/2); x^(n+1) = x^n + dt/2 (v^n + v^(n+1));
+//              rho^(n+1) = rho^n (2 - eps)/(2 + eps),  eps = -(drho/rho)^(n+1/2) dt.
+// DBC wall densities follow continuity but never fall below rho0, so walls do not suck
+// fluid particles in (DualSPHysics does the same).
+template <int D>
+void FluidSolver<D>::advanceSymplectic(Real dt) {
+    const std::size_t n = P_.size();
+    const Real half = Real(0.5) * dt;
+    const Real rhoRef = prm_.rho0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (P_.type[i] == fluidType) {
+            P_.rho[i] = rhoStart_[i] + half * f_.drho[i];
+            P_.v[i] = vStart_[i] + half * f_.acc[i];
+            P_.x[i] = xStart_[i] + half * vStart_[i];
+        } else {
+            P_.rho[i] = std::max(rhoStart_[i] + half * f_.drho[i], rhoRef);
+        }
+    }
+
+    // The cells were sized for a small move; a re-sort keeps the neighbour set complete if
+    // a particle moved further than the skin in the half step (rare: needs |v| > c0 / 2).
+    const auto ts = Clock::now();
+    if (half * maxSpeedAtSort_ > skin_) sortByCell();
+    const auto te = Clock::now();
+    evaluate();
+    const auto tf = Clock::now();
+    t_.neighbours += seconds(ts, te);
+    t_.interactions += seconds(te, tf);
+    t_.integration -= seconds(ts, tf);   // advance() adds the whole interval
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Real eps = -(f_.drho[i] / P_.rho[i]) * dt;
+        const Real rhoNew = rhoStart_[i] * (2 - eps) / (2 + eps);
+        if (P_.type[i] == fluidType) {
+            P_.rho[i] = rhoNew;
+            P_.v[i] = vStart_[i] + dt * f_.acc[i];
+            P_.x[i] = xStart_[i] + half * (vStart_[i] + P_.v[i]);
+        } else {
+            P_.rho[i] = std::max(rhoNew, rhoRef);
+        }
+    }
+}
+
+// Verlet scheme (Verlet 1967; Monaghan 1989), as DualSPHysics uses it:
+//   x^(n+1) = x^n + dt v^n + dt^2/2 a^n,  v^(n+1) = v^(n-1) + 2 dt a^n,  rho^(n+1) = rho^(n-1) + 2 dt drho^n,
+// and every verletResetInterval steps v^(n+1) = v^n + dt a^n, rho^(n+1) = rho^n + dt drho^n
+// to keep the two interleaved sequences from drifting apart.
+template <int D>
+void FluidSolver<D>::advanceVerlet(Real dt) {
+    const std::size_t n = P_.size();
+    if (vPrev_.size() != n) {
+        vPrev_ = P_.v;
+        rhoPrev_ = P_.rho;
+    }
+    ++verletCounter_;
+    const bool reset = verletCounter_ % verletResetInterval == 0;
+    const Real rhoRef = prm_.rho0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Real rhoNew = reset ? P_.rho[i] + dt * f_.drho[i] : rhoPrev_[i] + 2 * dt * f_.drho[i];
+        if (P_.type[i] == fluidType) {
+            const Vec<D> vNew = reset ? P_.v[i] + dt * f_.acc[i] : vPrev_[i] + (2 * dt) * f_.acc[i];
+            P_.x[i] += dt * P_.v[i] + (Real(0.5) * dt * dt) * f_.acc[i];
+            vPrev_[i] = P_.v[i];
+            P_.v[i] = vNew;
+            rhoPrev_[i] = P_.rho[i];
+            P_.rho[i] = rhoNew;
+        } else {
+            rhoPrev_[i] = P_.rho[i];
+            P_.rho[i] = std::max(rhoNew, rhoRef);
+        }
+    }
+}
+
+template <int D>
+void FluidSolver<D>::restoreStepStart() {
+    if (xStart_.size() != P_.size()) return;
+    P_.x = xStart_;
+    P_.v = vStart_;
+    P_.rho = rhoStart_;
+}
+
+template class FluidSolver<2>;
+template class FluidSolver<3>;
+
+} // namespace sph

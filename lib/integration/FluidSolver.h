@@ -1,0 +1,110 @@
+#pragma once
+// One WCSPH time step, in the order of the algorithm:
+//   prepareStep(): exclude particles that left the domain, sort by cell (the one neighbour
+//                  search of the step), equation of state, forces at t^n, allowed deltaT;
+//   advance(dt):   the time scheme (symplectic predictor-corrector, or Verlet).
+// The solver owns the particles and the scratch arrays; it knows no file format.
+
+#include "core/ParticleSet.h"
+#include "core/Settings.h"
+#include "neighbours/CellGrid.h"
+#include "physics/ForceModel.h"
+#include "physics/PhysicsParameters.h"
+#include "physics/TaitEquationOfState.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace sph {
+
+struct StepTimings {
+    double neighbours = 0;     // exclusion, cell sort and reorder [s]
+    double interactions = 0;   // equation of state and pair loops [s]
+    double integration = 0;    // time scheme updates and guard checks [s]
+};
+
+template <int D>
+struct DomainBox {
+    Vec<D> lo, hi;
+    bool contains(const Vec<D>& x) const {
+        for (int k = 0; k < D; ++k)
+            if (!(x[k] >= lo[k] && x[k] <= hi[k])) return false;
+        return true;
+    }
+};
+
+template <int D>
+class FluidSolver {
+public:
+    FluidSolver(ParticleSet<D> particles, const PhysicsParameters<D>& prm, const Schemes& schemes,
+                const ViscositySettings& viscosity, const DomainBox<D>& domain, Real maxCo);
+
+    // Excludes particles outside the domain, sorts, evaluates forces at the current state and
+    // returns the largest stable deltaT (CFL, force and viscous limits; DESIGN.md deltaT: auto).
+    Real prepareStep();
+    // Advances the state by dt with the chosen time scheme (call after prepareStep).
+    void advance(Real dt);
+    // Puts back the state at the start of the last step (the guard's last good state).
+    void restoreStepStart();
+
+    ParticleSet<D>& particles() { return P_; }
+    const ParticleSet<D>& particles() const { return P_; }
+    const std::vector<Real>& pressure() const { return p_; }   // at the last force evaluation
+    void updatePressure();                                      // p from the current density
+
+    const PhysicsParameters<D>& parameters() const { return prm_; }
+    const ForceModel<D>& forceModel() const { return *model_; }
+    TimeScheme scheme() const { return scheme_; }
+
+    // Particles that left the domain: excluded from the computation, kept on record.
+    const std::vector<std::int64_t>& excludedIds() const { return excluded_; }
+    void setExcludedIds(std::vector<std::int64_t> ids) { excluded_ = std::move(ids); }
+    std::size_t lastExcludedCount() const { return lastExcluded_; }
+
+    // Verlet's state at t^(n-1) and its step counter, needed for an exact restart.
+    std::vector<Vec<D>>& verletPreviousVelocity() { return vPrev_; }
+    std::vector<Real>& verletPreviousDensity() { return rhoPrev_; }
+    std::int64_t& verletStepCounter() { return verletCounter_; }
+
+    const StepTimings& timings() const { return t_; }
+    Real mass() const;                                          // total mass, for conservation checks
+
+    // Every Verlet step whose number is a multiple of this is a first-order step that
+    // re-couples the leapfrog's two sub-sequences (DualSPHysics' VerletSteps default).
+    static constexpr int verletResetInterval = 40;
+
+private:
+    void evaluate();
+    void sortByCell();
+    void excludeOutside();
+    void advanceSymplectic(Real dt);
+    void advanceVerlet(Real dt);
+
+    ParticleSet<D> P_;
+    PhysicsParameters<D> prm_;
+    TaitEquationOfState eos_;
+    TimeScheme scheme_;
+    bool laminar_;
+    Real maxCo_;
+    DomainBox<D> domain_;
+    std::unique_ptr<ForceModel<D>> model_;
+    CellGrid<D> grid_;
+    Real skin_;                          // cell size - kernel support
+
+    std::vector<Real> p_, c_;            // pressure and sound speed at the last evaluation
+    ForceResult<D> f_;                   // derivatives at the last evaluation
+    std::vector<Vec<D>> xStart_, vStart_;  // state at the start of the step
+    std::vector<Real> rhoStart_;
+    std::vector<Vec<D>> vPrev_;          // Verlet: v at t^(n-1)
+    std::vector<Real> rhoPrev_;          // Verlet: rho at t^(n-1)
+    std::int64_t verletCounter_ = 0;
+    Real maxSpeedAtSort_ = 0;
+
+    std::vector<std::int64_t> excluded_;
+    std::size_t lastExcluded_ = 0;
+    std::vector<std::uint32_t> perm_;
+    StepTimings t_;
+};
+
+} // namespace sph

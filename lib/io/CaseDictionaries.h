@@ -1,0 +1,35 @@
+#pragma once
+// Readers for the case dictionaries (YAML, parsed with yaml-cpp). Each reader validates
+// everything before returning: an unknown key, a wrong type, a missing required key, an
+// out-of-range value or a vector of the wrong dimension throws sph::InputError naming the
+// file, the line, the key and what was expected. Readers never write anything.
+
+#include "core/Settings.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace sph {
+
+ControlSettings readControlDict(const std::filesystem::path& file, int dimension);
+PhysicalProperties readPhysicalProperties(const std::filesystem::path& file);
+Schemes readSchemes(const std::filesystem::path& file);   // absent file = all defaults
+PreProcessSettings readPreProcessDict(const std::filesystem::path& file, int dimension);
+
+struct CaseSettings {
+    std::filesystem::path caseDir;
+    ControlSettings control;
+    bool hasControl = true;              // false: readCase(..., withControl = false, ...)
+    PhysicalProperties physics;
+    Schemes schemes;
+    std::optional<PreProcessSettings> preProcess;
+};
+
+// Reads constant/physicalProperties first (it fixes the dimension), then the others.
+// withPreProcess: also read system/preProcessDict (sphPreProcess needs it, sphFoam not).
+CaseSettings readCase(const std::filesystem::path& caseDir, bool withControl, bool withPreProcess);
+
+// Human-readable summary of every setting, defaults included (printed in the log header).
+std::string describe(const CaseSettings&);
+
+} // namespace sph

@@ -1,0 +1,46 @@
+#include "neighbours/CellGrid.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sph {
+
+template <int D>
+void CellGrid<D>::setup(const Vec<D>& lo, const Vec<D>& hi, Real cellSize) {
+    if (!(cellSize > 0)) throw std::invalid_argument("CellGrid: cell size must be positive");
+    lo_ = lo;
+    cellSize_ = cellSize;
+    invCell_ = 1 / cellSize;
+    nCells_ = 1;
+    for (int a = 0; a < D; ++a) {
+        const Real extent = hi[a] - lo[a];
+        n_[a] = extent > 0 ? static_cast<int>(std::ceil(extent * invCell_)) : 1;
+        if (n_[a] < 1) n_[a] = 1;
+        nCells_ *= n_[a];
+    }
+    if (nCells_ > (std::int64_t(1) << 31))
+        throw std::runtime_error("CellGrid: domain too large for the kernel support (over 2^31 cells)");
+    start_.assign(static_cast<std::size_t>(nCells_) + 1, 0);
+}
+
+template <int D>
+void CellGrid<D>::sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm) {
+    const std::size_t n = x.size();
+    cellIdx_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) cellIdx_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
+
+    // Counting sort: serial, stable and O(N + cells); it costs a few percent of a force
+    // evaluation, which the pair loop dominates.
+    std::fill(start_.begin(), start_.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i) ++start_[cellIdx_[i] + 1];
+    for (std::int64_t c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
+    perm.resize(n);
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) perm[fill[cellIdx_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+template class CellGrid<2>;
+template class CellGrid<3>;
+
+} // namespace sph

@@ -1,0 +1,91 @@
+#pragma once
+// Cell-linked list (DualSPHysics style): square/cubic cells at least one kernel support wide
+// over the fixed domain, particles sorted by cell with a stable counting sort so that each
+// cell's particles are contiguous in memory. Cells are numbered with x fastest, so the three
+// cells of one row of a neighbour stencil form one contiguous particle range: 3 ranges per
+// particle in 2-D, 9 in 3-D. One sort serves every term of every force evaluation of a step.
+
+#include "core/Config.h"
+#include "core/Vec.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class CellGrid {
+public:
+    // Cells of size >= cellSize covering [lo, hi].
+    void setup(const Vec<D>& lo, const Vec<D>& hi, Real cellSize);
+
+    // Stable counting sort of positions into cells. On return perm[k] is the old index of the
+    // particle that goes to position k, and cellStart() is valid for the sorted order.
+    // Every position must lie inside [lo, hi] (the caller excludes the others first).
+    void sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm);
+
+    Real cellSize() const { return cellSize_; }
+    std::int64_t cellCount() const { return nCells_; }
+    const int* cellsPerAxis() const { return n_; }
+    const std::vector<std::uint32_t>& cellStart() const { return start_; }
+
+    SPH_HOST_DEVICE int coord(const Vec<D>& x, int axis) const {
+        int c = static_cast<int>((x[axis] - lo_[axis]) * invCell_);
+        return c < 0 ? 0 : (c >= n_[axis] ? n_[axis] - 1 : c);
+    }
+
+    std::int64_t cellOf(const Vec<D>& x) const {
+        std::int64_t c = coord(x, D - 1);
+        for (int a = D - 2; a >= 0; --a) c = c * n_[a] + coord(x, a);
+        return c;
+    }
+
+    // Calls fn(begin, end) for each contiguous range of particles in the cells adjacent to the
+    // cell containing xi (including it). Ranges are visited in a fixed order (deterministic).
+    template <class Fn>
+    SPH_HOST_DEVICE void forEachNeighbourRange(const Vec<D>& xi, Fn&& fn) const {
+        const int cx = coord(xi, 0);
+        const int x0 = cx > 0 ? cx - 1 : 0;
+        const int x1 = cx + 1 < n_[0] ? cx + 1 : n_[0] - 1;
+        const std::uint32_t* s = start_.data();
+        if constexpr (D == 2) {
+            const int cy = coord(xi, 1);
+            for (int y = cy - 1; y <= cy + 1; ++y) {
+                if (y < 0 || y >= n_[1]) continue;
+                const std::int64_t row = std::int64_t(y) * n_[0];
+                fn(s[row + x0], s[row + x1 + 1]);
+            }
+        } else {
+            const int cy = coord(xi, 1);
+            const int cz = coord(xi, 2);
+            for (int z = cz - 1; z <= cz + 1; ++z) {
+                if (z < 0 || z >= n_[2]) continue;
+                for (int y = cy - 1; y <= cy + 1; ++y) {
+                    if (y < 0 || y >= n_[1]) continue;
+                    const std::int64_t row = (std::int64_t(z) * n_[1] + y) * n_[0];
+                    fn(s[row + x0], s[row + x1 + 1]);
+                }
+            }
+        }
+    }
+
+private:
+    Vec<D> lo_{};
+    Real cellSize_ = 0, invCell_ = 0;
+    int n_[D] = {};
+    std::int64_t nCells_ = 0;
+    std::vector<std::uint32_t> start_;   // nCells + 1 offsets into the sorted order
+    std::vector<std::uint32_t> cellIdx_; // scratch: cell of each particle (old order)
+};
+
+// Applies perm (perm[k] = old index of new position k) to an array, using scratch storage.
+template <class T>
+void applyPermutation(std::vector<T>& a, const std::vector<std::uint32_t>& perm, std::vector<T>& scratch) {
+    scratch.resize(a.size());
+    const std::size_t n = a.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) scratch[k] = a[perm[k]];
+    a.swap(scratch);
+}
+
+} // namespace sph

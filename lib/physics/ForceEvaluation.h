@@ -1,0 +1,112 @@
+#pragma once
+// The pair loop: one pass over the cell-sorted neighbours of every particle computes every
+// term of the momentum and continuity equations (WCSPH, as in DualSPHysics):
+//   dv_i/dt   = -sum_j m_j (p_i + p_j)/(rho_i rho_j) grad_i W_ij + viscosity + g
+//   drho_i/dt =  sum_j m_j v_ij . grad_i W_ij + density diffusion
+// This is the uniform-h form of Vacondio et al. (2013) (DESIGN.md section 5). The kernel, the
+// viscosity model and the density diffusion are template policies chosen once per case, so
+// terms that are off are not in the compiled loop. Wall particles (DBC, Crespo et al. 2007)
+// take continuity from their fluid neighbours only; their positions are not integrated.
+
+#include "core/ParticleSet.h"
+#include "neighbours/CellGrid.h"
+#include "physics/PairContext.h"
+#include "physics/PhysicsParameters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+struct ForceResult {
+    std::vector<Vec<D>> acc;   // dv/dt
+    std::vector<Real> drho;    // drho/dt
+    Real maxMu = 0;            // max_ij |h v_ij . x_ij / (r^2 + eta^2)|, for the CFL limit
+    Real maxAcc = 0;           // max_i |dv_i/dt| over fluid particles, for the force limit
+    Real maxSound = 0;         // max_i c_i
+};
+
+template <int D>
+struct ForceInput {
+    const ParticleSet<D>& particles;
+    const std::vector<Real>& p;    // pressure per particle (from the equation of state)
+    const std::vector<Real>& c;    // speed of sound per particle
+    const CellGrid<D>& grid;
+    const PhysicsParameters<D>& prm;
+};
+
+template <int D, class Kernel, class Viscosity, class Diffusion>
+void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
+                    const Diffusion& diffusion, ForceResult<D>& out) {
+    const ParticleSet<D>& P = in.particles;
+    const std::size_t n = P.size();
+    out.acc.resize(n);
+    out.drho.resize(n);
+
+    const Vec<D>* x = P.x.data();
+    const Vec<D>* v = P.v.data();
+    const Real* rho = P.rho.data();
+    const Real* m = P.mass.data();
+    const std::uint8_t* type = P.type.data();
+    const Real* p = in.p.data();
+    const Real* cs = in.c.data();
+    const Real support2 = kernel.support() * kernel.support();
+    const Real eta2 = in.prm.eta2;
+    const Real h = in.prm.h;
+    const Vec<D> g = in.prm.gravity;
+    constexpr std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::fluid);
+
+    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxMu, maxAcc2, maxC)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec<D> xi = x[i];
+        const Vec<D> vi = v[i];
+        const Real rhoi = rho[i];
+        const Real pi = p[i];
+        const Real ci = cs[i];
+        const bool iFluid = type[i] == fluid;
+        Vec<D> acc = Vec<D>::zero();
+        Real drho = 0;
+        Real muI = 0;
+
+        in.grid.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t j = b; j < e; ++j) {
+                const Vec<D> xij = xi - x[j];
+                const Real r2 = norm2(xij);
+                if (r2 >= support2 || r2 <= Real(1e-18) * support2) continue;  // outside, or i itself
+                const bool jFluid = type[j] == fluid;
+                if (!iFluid && !jFluid) continue;  // wall-wall pairs carry nothing in DBC
+                const Real r = std::sqrt(r2);
+                const Real F = kernel.F(r);
+                const Vec<D> vij = vi - v[j];
+                const Real vDotX = dot(vij, xij);
+                const Real mj = m[j];
+                drho += mj * vDotX * F;
+                if (!iFluid) continue;  // DBC wall: continuity only
+
+                PairContext<D> c{xij, vij, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rho[j], ci, cs[j], mj};
+                acc -= (mj * (pi + p[j]) / (rhoi * rho[j]) * F) * xij;
+                visc.addAcceleration(c, acc);
+                if (jFluid) drho += diffusion.rate(c, g);
+                const Real mu = std::fabs(h * vDotX * c.invR2Eta2);
+                muI = std::max(muI, mu);
+            }
+        });
+
+        if (iFluid) {
+            acc += g;
+            maxAcc2 = std::max(maxAcc2, norm2(acc));
+        }
+        maxMu = std::max(maxMu, muI);
+        maxC = std::max(maxC, ci);
+        out.acc[i] = acc;
+        out.drho[i] = drho;
+    }
+    out.maxMu = maxMu;
+    out.maxAcc = std::sqrt(maxAcc2);
+    out.maxSound = maxC;
+}
+
+} // namespace sph

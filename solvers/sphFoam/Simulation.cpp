@@ -1,0 +1,316 @@
+#include "Simulation.h"
+
+#include "RunLog.h"
+#include "core/InputError.h"
+#include "integration/FluidSolver.h"
+#include "integration/StabilityGuard.h"
+#include "io/StateFile.h"
+#include "io/TimeFolders.h"
+#include "io/VtpWriter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace sph {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double scalar(const StateInfo& info, const std::string& name, const fs::path& file) {
+    auto it = info.scalars.find(name);
+    if (it == info.scalars.end())
+        throw RunError(file.string() + ": attribute '" + name + "' missing (re-run sphPreProcess)");
+    return it->second;
+}
+
+// The time folder to start from (DESIGN.md: startFrom latestTime | startTime).
+fs::path startFolder(const CaseSettings& s) {
+    const auto folders = listTimeFolders(s.caseDir);
+    std::vector<TimeFolder> withState;
+    for (const auto& f : folders)
+        if (fs::exists(f.path / "state.h5")) withState.push_back(f);
+    const fs::path controlDict = s.caseDir / "system" / "controlDict";
+    if (withState.empty())
+        throw InputError((s.caseDir / "0").string(), 0, "",
+                         "no time folder with state.h5: run sphPreProcess -case " + s.caseDir.string() + " first");
+    if (s.control.startFrom == StartFrom::latestTime) return withState.back().path;
+    for (const auto& f : withState)
+        if (timeName(f.time) == timeName(s.control.startTime)) return f.path;
+    throw InputError(controlDict.string(), 0, "startTime",
+                     "no time folder " + timeName(s.control.startTime) + " with state.h5 in the case");
+}
+
+template <int D>
+Vec<D> toVec(const Vector3& a) {
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = a[k];
+    return v;
+}
+
+struct WriteClock {
+    WriteControl control;
+    double start, interval;
+    // Index of the next write after time t (adjustableRunTime / runTime).
+    double nextWriteTime(double t) const {
+        const double k = std::floor((t - start) / interval + 1e-9);
+        return start + (k + 1) * interval;
+    }
+};
+
+// OpenFOAM's adjustDeltaT: reach the next write time in a whole number of nearly equal steps
+// rather than one full step and a sliver (a sliver would look like a time-step collapse).
+double adjustToWriteTime(double dt, double t, double tWrite) {
+    const double remaining = tWrite - t;
+    if (remaining <= 0) return dt;
+    const double nSteps = remaining / dt;
+    if (nSteps > 1e6) return dt;
+    const double nWhole = std::max(1.0, std::ceil(nSteps - 1e-9));
+    return remaining / nWhole;
+}
+
+template <int D>
+class Run {
+public:
+    Run(const CaseSettings& s, const fs::path& startDir) : s_(s) {
+        const fs::path file = startDir / "state.h5";
+        ParticleSet<D> particles;
+        std::vector<ExtraArray> extras;
+        readStateFile<D>(file, particles, info_, &extras);
+        time_ = info_.time;
+        step_ = info_.step;
+
+        const auto& eos = s.physics.equationOfState;
+        PhysicsParameters<D> prm;
+        prm.rho0 = s.physics.rho0;
+        prm.gamma = eos.gamma;
+        const double g = std::sqrt(s.physics.gravity[0] * s.physics.gravity[0] + s.physics.gravity[1] * s.physics.gravity[1] +
+                                   s.physics.gravity[2] * s.physics.gravity[2]);
+        prm.c0 = eos.c0Auto ? eos.coefSound * std::sqrt(g * scalar(info_, "Hfluid", file)) : eos.c0;
+        if (!(prm.c0 > 0))
+            throw InputError((s.caseDir / "constant" / "physicalProperties").string(), 0, "equationOfState.c0",
+                             "c0: auto needs gravity and a water depth; give c0 explicitly");
+        prm.B = prm.c0 * prm.c0 * prm.rho0 / prm.gamma;
+        prm.gravity = toVec<D>(s.physics.gravity);
+        const double dp = scalar(info_, "dp", file);
+        prm.h = s.schemes.hOverDp * dp;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+            if (std::fabs(particles.h[i] - prm.h) > 1e-12 * prm.h)
+                throw InputError((s.caseDir / "system" / "sphSchemes").string(), 0, "hOverDp",
+                                 "particles in " + file.string() + " carry h = " + std::to_string(particles.h[i]) +
+                                     " but hOverDp * dp = " + std::to_string(prm.h) + ": re-run sphPreProcess");
+        prm.eta2 = 0.01 * prm.h * prm.h;
+        prm.alpha = s.physics.viscosity.alpha;
+        prm.nu = s.physics.viscosity.nu;
+        prm.delta = s.schemes.delta;
+
+        DomainBox<D> domain;
+        const char* axis[3] = {"X", "Y", "Z"};
+        for (int k = 0; k < D; ++k) {
+            domain.lo[k] = scalar(info_, std::string("domainMin") + axis[k], file);
+            domain.hi[k] = scalar(info_, std::string("domainMax") + axis[k], file);
+        }
+
+        solver_ = std::make_unique<FluidSolver<D>>(std::move(particles), prm, s.schemes, s.physics.viscosity, domain,
+                                                   s.control.maxCo);
+        for (auto& e : extras) {
+            if (e.name == "verletPreviousVelocity" && e.components == D) {
+                auto& vp = solver_->verletPreviousVelocity();
+                vp.resize(e.data.size() / D);
+                for (std::size_t i = 0; i < vp.size(); ++i)
+                    for (int k = 0; k < D; ++k) vp[i][k] = e.data[i * D + k];
+            } else if (e.name == "verletPreviousDensity") {
+                solver_->verletPreviousDensity() = e.data;
+            }
+        }
+        if (auto it = info_.scalars.find("verletStep"); it != info_.scalars.end())
+            solver_->verletStepCounter() = std::int64_t(it->second);
+        if (auto it = info_.scalars.find("dtInitial"); it != info_.scalars.end()) dtInitial_ = it->second;
+        if (auto it = info_.strings.find("excludedIds"); it != info_.strings.end()) {
+            std::istringstream in(it->second);
+            std::vector<std::int64_t> ids;
+            for (std::int64_t id; in >> id;) ids.push_back(id);
+            solver_->setExcludedIds(std::move(ids));
+        }
+        startDir_ = startDir;
+    }
+
+    int run() {
+        auto& out = std::cout;
+        const auto& c = s_.control;
+        const auto& P = solver_->particles();
+        const auto& prm = solver_->parameters();
+        out << describe(s_) << "\n";
+        out << "Starting from " << startDir_.string() << " (Time = " << time_ << ", step " << step_ << ")\n"
+            << "Particles: " << P.size() << " (fluid " << P.count(ParticleType::fluid) << ", wall "
+            << P.count(ParticleType::wall) << ")\n"
+            << "Resolved: h = " << prm.h << " m, c0 = " << prm.c0 << " m/s, B = " << prm.B << " Pa\n"
+            << "Force model: " << solver_->forceModel().name() << " (support " << solver_->forceModel().support()
+            << " m), boundary DBC, time scheme " << toString(solver_->scheme()) << "\n"
+#ifdef _OPENMP
+            << "Threads: " << omp_get_max_threads() << "\n"
+#endif
+            << "\nStarting time loop\n\n";
+        const double initialMass = solver_->mass();
+
+        WriteClock wc{c.writeControl, c.startTime, c.writeInterval};
+        double nextWrite = wc.nextWriteTime(time_);
+        const std::int64_t stepAtStart = step_;
+        const double timeAtStart = time_;
+        const double tEnd = c.endTime;
+        const double tol = 1e-12 * std::max(1.0, std::fabs(tEnd));
+        double lastDt = info_.deltaT;
+        double lastProgress = clock_.clockTime();
+
+        while (time_ < tEnd - tol) {
+            const double dtAllowed = solver_->prepareStep();
+            if (dtInitial_ <= 0) dtInitial_ = dtAllowed;
+            if (auto f = checkTimeStep(dtAllowed, dtInitial_, c.guard)) return stop(*f, /*restore*/ false);
+
+            double dt = c.deltaTAuto ? dtAllowed : c.deltaT;
+            if (c.writeControl == WriteControl::adjustableRunTime) dt = adjustToWriteTime(dt, time_, std::min(nextWrite, tEnd));
+            else if (time_ + dt > tEnd) dt = tEnd - time_;
+
+            solver_->advance(dt);
+            const double tNew = time_ + dt;
+            ++step_;
+            lastDt = dt;
+            if (auto f = checkParticles(solver_->particles(), prm.rho0, c.guard)) return stop(*f, /*restore*/ true);
+            time_ = tNew;
+
+            bool write = false;
+            if (c.writeControl == WriteControl::timeStep) {
+                write = step_ % std::int64_t(std::llround(c.writeInterval)) == 0;
+            } else if (time_ >= nextWrite - 1e-9 * c.writeInterval) {
+                if (c.writeControl == WriteControl::adjustableRunTime) time_ = nextWrite;  // no drift
+                write = true;
+                nextWrite = wc.nextWriteTime(time_);
+            }
+            if (time_ >= tEnd - tol) write = true;
+
+            if (write) {
+                writeTime(lastDt);
+                const double clock = clock_.clockTime();
+                const double done = (time_ - timeAtStart) / std::max(tEnd - timeAtStart, 1e-300);
+                out << "Time = " << timeName(time_) << "\n"
+                    << "deltaT = " << lastDt << "  steps = " << step_ << "  particles = " << solver_->particles().size()
+                    << "  excluded = " << solver_->excludedIds().size() << "\n"
+                    << "ExecutionTime = " << std::setprecision(4) << clock_.executionTime() << " s  ClockTime = "
+                    << std::setprecision(4) << clock << " s  (" << std::setprecision(3) << 100 * done << " %, about "
+                    << formatDuration(done > 0 ? clock * (1 - done) / done : 0) << " left)\n\n"
+                    << std::setprecision(6);
+                lastProgress = clock;
+            } else if (clock_.clockTime() - lastProgress > 30) {
+                lastProgress = clock_.clockTime();
+                out << "  ... Time = " << time_ << ", step " << step_ << ", deltaT = " << dt << "\n";
+            }
+            if (solver_->lastExcludedCount() > 0)
+                out << "  excluded " << solver_->lastExcludedCount() << " particle(s) that left the domain at Time = "
+                    << time_ << " (total " << solver_->excludedIds().size() << ")\n";
+        }
+
+        const double finalMass = solver_->mass();
+        out << "Mass: initial " << std::setprecision(12) << initialMass << " kg, final " << finalMass
+            << " kg (change from excluded particles only)\n"
+            << std::setprecision(6);
+        TimingBreakdown tb;
+        tb.neighbours = solver_->timings().neighbours;
+        tb.interactions = solver_->timings().interactions;
+        tb.integration = solver_->timings().integration;
+        tb.io = ioSeconds_;
+        tb.total = clock_.clockTime();
+        printTimingBreakdown(out, tb, step_ - stepAtStart, solver_->particles().size());
+        out << "\nEnd\n";
+        return 0;
+    }
+
+private:
+    void writeTime(double lastDt) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const fs::path dir = s_.caseDir / timeName(time_);
+        fs::create_directories(dir);
+        solver_->updatePressure();
+        const auto& P = solver_->particles();
+        if (s_.control.writeHdf5) {
+            StateInfo info = info_;
+            info.time = time_;
+            info.step = step_;
+            info.deltaT = lastDt;
+            info.dimension = D;
+            info.scalars["dtInitial"] = dtInitial_;
+            info.scalars["excluded"] = double(solver_->excludedIds().size());
+            info.scalars["verletStep"] = double(solver_->verletStepCounter());
+            std::ostringstream ids;
+            for (auto id : solver_->excludedIds()) ids << id << ' ';
+            info.strings["excludedIds"] = ids.str();
+            info.strings["schemes"] = solver_->forceModel().name() + ", DBC, " + toString(solver_->scheme());
+            std::vector<ExtraArray> extras;
+            if (!solver_->verletPreviousVelocity().empty()) {
+                ExtraArray v{"verletPreviousVelocity", D, {}};
+                for (const auto& vi : solver_->verletPreviousVelocity())
+                    for (int k = 0; k < D; ++k) v.data.push_back(vi[k]);
+                extras.push_back(std::move(v));
+                extras.push_back(ExtraArray{"verletPreviousDensity", 1, solver_->verletPreviousDensity()});
+            }
+            writeStateFile<D>(dir / "state.h5", P, info, extras);
+        }
+        if (s_.control.writeVtk) {
+            writeParticlesVtp<D>(dir / "particles.vtp", P, solver_->pressure());
+            writePvd(s_.caseDir);
+        }
+        purgeTimeFolders(s_.caseDir, s_.control.purgeWrite);
+        ioSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    int stop(const GuardFailure& f, bool restore) {
+        const double tFail = time_;        // the step that failed started here
+        const std::int64_t stepFail = step_;
+        if (restore) {
+            solver_->restoreStepStart();
+            --step_;                           // the state is again the one before that step
+        }
+        // time_ is still the start of the failed step: that is the last good state.
+        writeTime(s_.control.deltaTAuto ? 0 : s_.control.deltaT);
+        const std::string msg = describe(f, D, stepFail, tFail) + "; last good state written to " +
+                                (s_.caseDir / timeName(time_)).string();
+        std::cout << "\n--> FATAL: " << msg << "\n";
+        std::cerr << "sphFoam: " << msg << "\n";
+        return 2;
+    }
+
+    const CaseSettings& s_;
+    StateInfo info_;
+    std::unique_ptr<FluidSolver<D>> solver_;
+    fs::path startDir_;
+    double time_ = 0;
+    std::int64_t step_ = 0;
+    double dtInitial_ = 0;
+    double ioSeconds_ = 0;
+    RunClock clock_;
+};
+
+} // namespace
+
+int runSimulation(const CaseSettings& s) {
+#ifdef _OPENMP
+    if (s.control.threads > 0) omp_set_num_threads(s.control.threads);
+#endif
+    const fs::path start = startFolder(s);
+    const int dim = stateFileDimension(start / "state.h5");
+    if (dim != s.physics.dimension)
+        throw InputError((s.caseDir / "constant" / "physicalProperties").string(), 0, "dimension",
+                         "dimension " + std::to_string(s.physics.dimension) + " but " + (start / "state.h5").string() +
+                             " holds a " + std::to_string(dim) + "-D state: re-run sphPreProcess");
+    if (dim == 2) return Run<2>(s, start).run();
+    return Run<3>(s, start).run();
+}
+
+} // namespace sph
