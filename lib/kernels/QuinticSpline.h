@@ -1,7 +1,7 @@
 #pragma once
 // Quintic spline kernel (Morris, Fox & Zhu 1997), support 3h:
 //   W = s_D [(3-q)^5 - 6 (2-q)^5 + 15 (1-q)^5]  (terms dropped where their base is negative),
-//   s_2 = 7/(478 pi h^2),  s_3 = 3/(359 pi h^3).
+//   s_2 = 7/(478 pi h^2),  s_3 = 1/(120 pi h^3).
 
 #include "core/Config.h"
 
@@ -17,7 +17,7 @@ struct QuinticSpline {
 
     explicit QuinticSpline(Real hIn) : h(hIn), invH(1 / hIn) {
         sD = D == 2 ? Real(7) / (478 * std::numbers::pi * h * h)
-                    : Real(3) / (359 * std::numbers::pi * h * h * h);
+                    : Real(1) / (120 * std::numbers::pi * h * h * h);
     }
 
     SPH_HOST_DEVICE Real support() const { return supportOverH * h; }

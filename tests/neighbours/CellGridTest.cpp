@@ -1,0 +1,66 @@
+// The cell-linked list finds exactly the pairs a brute-force search finds.
+#include "neighbours/CellGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+using namespace sph;
+
+template <int D>
+void checkAgainstBruteForce(int n, double support, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) {
+        lo[k] = -0.2;
+        hi[k] = 0.7 + 0.1 * k;
+    }
+    std::vector<Vec<D>> x(n);
+    for (auto& p : x)
+        for (int k = 0; k < D; ++k) p[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
+    CellGrid<D> grid;
+    grid.setup(lo, hi, support);
+    std::vector<std::uint32_t> perm;
+    grid.sort(x, perm);
+    std::vector<Vec<D>> xs(n);
+    for (int i = 0; i < n; ++i) xs[i] = x[perm[i]];
+
+    // Sorted order: cell indices non-decreasing, and the permutation is a bijection.
+    std::vector<std::uint32_t> seen(perm);
+    std::sort(seen.begin(), seen.end());
+    for (int i = 0; i < n; ++i) ASSERT_EQ(seen[i], std::uint32_t(i));
+    for (int i = 1; i < n; ++i) ASSERT_LE(grid.cellOf(xs[i - 1]), grid.cellOf(xs[i]));
+
+    std::size_t pairsGrid = 0, pairsBrute = 0;
+    for (int i = 0; i < n; ++i) {
+        std::set<int> found;
+        grid.forEachNeighbourRange(xs[i], [&](std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t j = b; j < e; ++j)
+                if (norm2(xs[i] - xs[j]) < support * support) found.insert(int(j));
+        });
+        std::set<int> brute;
+        for (int j = 0; j < n; ++j)
+            if (norm2(xs[i] - xs[j]) < support * support) brute.insert(j);
+        ASSERT_EQ(found, brute) << "particle " << i;
+        pairsGrid += found.size();
+        pairsBrute += brute.size();
+    }
+    EXPECT_EQ(pairsGrid, pairsBrute);
+    EXPECT_GT(pairsBrute, std::size_t(n));  // the test is not vacuous: there are neighbours
+}
+
+TEST(CellGrid, MatchesBruteForce2D) { checkAgainstBruteForce<2>(3000, 0.05, 1); }
+TEST(CellGrid, MatchesBruteForce3D) { checkAgainstBruteForce<3>(4000, 0.09, 2); }
+
+TEST(CellGrid, StableSortKeepsOrderWithinCell) {
+    CellGrid<2> grid;
+    grid.setup(Vec2{0, 0}, Vec2{1, 1}, 0.5);
+    std::vector<Vec2> x = {{0.1, 0.1}, {0.9, 0.9}, {0.2, 0.2}, {0.6, 0.1}, {0.3, 0.1}};
+    std::vector<std::uint32_t> perm;
+    grid.sort(x, perm);
+    const std::vector<std::uint32_t> expected = {0, 2, 4, 3, 1};
+    EXPECT_EQ(perm, expected);
+}
