@@ -1,0 +1,570 @@
+// <time>/state.h5 with the HDF5 C API.
+//
+// Layout (docs/output-formats.md):
+//   /x  (n x D) /v (n x D) /rho /mass /h  IEEE 64-bit little-endian doubles
+//   /type uint8   /id int64   /level int8
+//   /extra/<name>  (n) or (n x components) doubles, attribute "components"
+//   root attributes: formatVersion, time, step, deltaT, dimension, nParticles, and every
+//   StateInfo scalar (double) and string (variable-length UTF-8) under its own name.
+
+#include "io/StateFile.h"
+
+#include "core/InputError.h"
+#include "io/TimeFolders.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstring>
+#include <set>
+#include <system_error>
+#include <utility>
+
+namespace fs = std::filesystem;
+
+namespace sph {
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+const std::set<std::string>& reservedAttributes() {
+    static const std::set<std::string> names = {"formatVersion", "time",      "step",
+                                                "deltaT",        "dimension", "nParticles"};
+    return names;
+}
+
+void silenceHdf5() {
+    static const bool done = [] {
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        return true;
+    }();
+    (void)done;
+}
+
+// The innermost message on HDF5's error stack (the most specific one), or "".
+std::string hdf5Reason() {
+    std::string reason;
+    H5Ewalk2(
+        H5E_DEFAULT, H5E_WALK_UPWARD,
+        [](unsigned n, const H5E_error2_t* err, void* data) -> herr_t {
+            auto* r = static_cast<std::string*>(data);
+            if (n == 0 && err && err->desc && *err->desc) *r = err->desc;
+            return 0;
+        },
+        &reason);
+    H5Eclear2(H5E_DEFAULT);
+    return reason;
+}
+
+// One HDF5 identifier, closed with its own close function.
+class Handle {
+public:
+    using Closer = herr_t (*)(hid_t);
+    Handle() = default;
+    Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), close_(o.close_) {}
+    Handle& operator=(Handle&& o) noexcept {
+        if (this != &o) {
+            reset();
+            id_ = std::exchange(o.id_, H5I_INVALID_HID);
+            close_ = o.close_;
+        }
+        return *this;
+    }
+    ~Handle() { reset(); }
+    void reset() {
+        if (id_ >= 0 && close_) close_(id_);
+        id_ = H5I_INVALID_HID;
+    }
+    hid_t get() const { return id_; }
+    hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
+    bool valid() const { return id_ >= 0; }
+
+private:
+    hid_t id_ = H5I_INVALID_HID;
+    Closer close_ = nullptr;
+};
+
+// Error context: every failure names the file.
+struct Context {
+    fs::path file;
+    [[noreturn]] void fail(const std::string& what) const {
+        std::string reason = hdf5Reason();
+        std::string msg = file.string() + ": " + what;
+        if (!reason.empty()) msg += " (HDF5: " + reason + ")";
+        throw RunError(msg);
+    }
+    // HDF5 calls return a negative hid_t or herr_t on failure.
+    template <class T>
+    T check(T result, const std::string& what) const {
+        if (result < 0) fail(what);
+        return result;
+    }
+};
+
+// ---------------------------------------------------------------- writing
+
+Handle makeSpace(const Context& c, std::size_t n, int components) {
+    hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(components)};
+    return Handle(c.check(H5Screate_simple(components == 1 ? 1 : 2, dims, nullptr),
+                          "cannot create a dataspace"),
+                  H5Sclose);
+}
+
+// A contiguous dataset of n x components values; `buf` may be null when n == 0.
+void writeDataset(const Context& c, hid_t parent, const std::string& name, hid_t fileType,
+                  hid_t memType, std::size_t n, int components, const void* buf,
+                  bool componentsAttribute = false) {
+    Handle space = makeSpace(c, n, components);
+    Handle set(c.check(H5Dcreate2(parent, name.c_str(), fileType, space.get(), H5P_DEFAULT,
+                                  H5P_DEFAULT, H5P_DEFAULT),
+                       "cannot create dataset '" + name + "'"),
+               H5Dclose);
+    if (n > 0)
+        c.check(H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf),
+                ("cannot write dataset '" + name + "'"));
+    if (componentsAttribute) {
+        Handle aspace(c.check(H5Screate(H5S_SCALAR), "cannot create a dataspace"), H5Sclose);
+        Handle attr(c.check(H5Acreate2(set.get(), "components", H5T_STD_I32LE, aspace.get(),
+                                       H5P_DEFAULT, H5P_DEFAULT),
+                            "cannot create attribute 'components' of '" + name + "'"),
+                    H5Aclose);
+        int value = components;
+        c.check(H5Awrite(attr.get(), H5T_NATIVE_INT, &value), "cannot write an attribute");
+    }
+}
+
+void writeScalarAttribute(const Context& c, hid_t obj, const std::string& name, hid_t fileType,
+                          hid_t memType, const void* value) {
+    Handle space(c.check(H5Screate(H5S_SCALAR), "cannot create a dataspace"), H5Sclose);
+    Handle attr(c.check(H5Acreate2(obj, name.c_str(), fileType, space.get(), H5P_DEFAULT,
+                                   H5P_DEFAULT),
+                        "cannot create attribute '" + name + "'"),
+                H5Aclose);
+    c.check(H5Awrite(attr.get(), memType, value), ("cannot write attribute '" + name + "'"));
+}
+
+Handle stringType(const Context& c) {
+    Handle t(c.check(H5Tcopy(H5T_C_S1), "cannot create a string type"), H5Tclose);
+    c.check(H5Tset_size(t.get(), H5T_VARIABLE), "cannot create a string type");
+    c.check(H5Tset_cset(t.get(), H5T_CSET_UTF8), "cannot create a string type");
+    return t;
+}
+
+void writeStringAttribute(const Context& c, hid_t obj, const std::string& name,
+                          const std::string& value) {
+    Handle type = stringType(c);
+    const char* ptr = value.c_str();
+    writeScalarAttribute(c, obj, name, type.get(), type.get(), &ptr);
+}
+
+void checkName(const Context& c, const std::string& name, const char* what) {
+    if (name.empty() || name == "." || name.find('/') != std::string::npos)
+        throw RunError(c.file.string() + ": invalid " + what + " name '" + name +
+                       "' (must be non-empty and contain no '/')");
+}
+
+template <int D>
+void writeContents(const Context& c, hid_t file, const ParticleSet<D>& ps, const StateInfo& info,
+                   const std::vector<ExtraArray>& extras) {
+    static_assert(sizeof(Vec<D>) == D * sizeof(double), "Vec<D> must be D packed doubles");
+    static_assert(std::is_same_v<Real, double>, "state files store Real as double");
+    const std::size_t n = ps.size();
+
+    writeDataset(c, file, "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, D, ps.x.data());
+    writeDataset(c, file, "v", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, D, ps.v.data());
+    writeDataset(c, file, "rho", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 1, ps.rho.data());
+    writeDataset(c, file, "mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 1, ps.mass.data());
+    writeDataset(c, file, "h", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 1, ps.h.data());
+    writeDataset(c, file, "type", H5T_STD_U8LE, H5T_NATIVE_UINT8, n, 1, ps.type.data());
+    writeDataset(c, file, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 1, ps.id.data());
+    writeDataset(c, file, "level", H5T_STD_I8LE, H5T_NATIVE_INT8, n, 1, ps.level.data());
+
+    // Extras, in a group that remembers the order they were written in.
+    Handle gcpl(c.check(H5Pcreate(H5P_GROUP_CREATE), "cannot create a property list"), H5Pclose);
+    c.check(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
+            "cannot set link creation order");
+    Handle group(c.check(H5Gcreate2(file, "extra", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
+                         "cannot create group '/extra'"),
+                 H5Gclose);
+    for (const auto& e : extras)
+        writeDataset(c, group.get(), e.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, e.components,
+                     e.data.data(), true);
+
+    const std::int64_t nParticles = static_cast<std::int64_t>(n);
+    const int dimension = D;
+    const int version = kFormatVersion;
+    writeScalarAttribute(c, file, "formatVersion", H5T_STD_I32LE, H5T_NATIVE_INT, &version);
+    writeScalarAttribute(c, file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &info.time);
+    writeScalarAttribute(c, file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &info.step);
+    writeScalarAttribute(c, file, "deltaT", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &info.deltaT);
+    writeScalarAttribute(c, file, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT, &dimension);
+    writeScalarAttribute(c, file, "nParticles", H5T_STD_I64LE, H5T_NATIVE_INT64, &nParticles);
+    for (const auto& [name, value] : info.scalars)
+        writeScalarAttribute(c, file, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+    for (const auto& [name, value] : info.strings) writeStringAttribute(c, file, name, value);
+}
+
+template <int D>
+void validateForWrite(const Context& c, const ParticleSet<D>& ps, const StateInfo& info,
+                      const std::vector<ExtraArray>& extras) {
+    const std::size_t n = ps.size();
+    auto same = [&](std::size_t m, const char* field) {
+        if (m != n)
+            throw RunError(c.file.string() + ": cannot write state: field '" + field + "' has " +
+                           std::to_string(m) + " entries but x has " + std::to_string(n));
+    };
+    same(ps.v.size(), "v");
+    same(ps.rho.size(), "rho");
+    same(ps.mass.size(), "mass");
+    same(ps.h.size(), "h");
+    same(ps.type.size(), "type");
+    same(ps.id.size(), "id");
+    same(ps.level.size(), "level");
+    if (info.dimension != 0 && info.dimension != D)
+        throw RunError(c.file.string() + ": cannot write state: StateInfo.dimension is " +
+                       std::to_string(info.dimension) + " but the particles are " +
+                       std::to_string(D) + "-D");
+
+    std::set<std::string> seen;
+    for (const auto& e : extras) {
+        checkName(c, e.name, "extra array");
+        if (!seen.insert(e.name).second)
+            throw RunError(c.file.string() + ": extra array '" + e.name + "' given twice");
+        if (e.components < 1)
+            throw RunError(c.file.string() + ": extra array '" + e.name +
+                           "' has components < 1");
+        if (e.data.size() != n * static_cast<std::size_t>(e.components))
+            throw RunError(c.file.string() + ": extra array '" + e.name + "' has " +
+                           std::to_string(e.data.size()) + " values, expected " +
+                           std::to_string(n) + " particles x " + std::to_string(e.components) +
+                           " components");
+    }
+    std::set<std::string> attrs;
+    auto attribute = [&](const std::string& name, const char* what) {
+        checkName(c, name, what);
+        if (reservedAttributes().count(name))
+            throw RunError(c.file.string() + ": " + what + " name '" + name +
+                           "' is reserved for the state file's own attributes");
+        if (!attrs.insert(name).second)
+            throw RunError(c.file.string() + ": '" + name +
+                           "' is both a StateInfo scalar and a StateInfo string");
+    };
+    for (const auto& kv : info.scalars) attribute(kv.first, "StateInfo scalar");
+    for (const auto& kv : info.strings) attribute(kv.first, "StateInfo string");
+}
+
+// ---------------------------------------------------------------- reading
+
+bool hasLink(hid_t parent, const char* name) { return H5Lexists(parent, name, H5P_DEFAULT) > 0; }
+
+// Opens `name`, checks its shape is (n) or (n x components) and its class; returns dims.
+Handle openDataset(const Context& c, hid_t parent, const std::string& path,
+                   const std::string& name, std::vector<hsize_t>& dims) {
+    if (!hasLink(parent, name.c_str())) c.fail("missing dataset '" + path + "'");
+    Handle set(c.check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT),
+                       "cannot open dataset '" + path + "'"),
+               H5Dclose);
+    Handle space(c.check(H5Dget_space(set.get()), "cannot read the shape of '" + path + "'"),
+                 H5Sclose);
+    int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 1 || rank > 2)
+        c.fail("dataset '" + path + "' has rank " + std::to_string(rank) + ", expected 1 or 2");
+    dims.assign(static_cast<std::size_t>(rank), 0);
+    H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+    return set;
+}
+
+void readValues(const Context& c, hid_t set, const std::string& path, hid_t memType,
+                H5T_class_t expectedClass, std::size_t count, void* buf) {
+    Handle ftype(c.check(H5Dget_type(set), "cannot read the type of '" + path + "'"), H5Tclose);
+    if (H5Tget_class(ftype.get()) != expectedClass)
+        c.fail("dataset '" + path + "' has the wrong type (expected " +
+               (expectedClass == H5T_FLOAT ? "floating-point" : "integer") + " values)");
+    if (count == 0) return;
+    c.check(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf),
+            ("cannot read dataset '" + path + "'"));
+}
+
+// A particle field: shape (n) for components == 1, (n x components) otherwise.
+template <class T>
+void readField(const Context& c, hid_t file, const std::string& name, std::size_t n,
+               int components, hid_t memType, H5T_class_t cls, T* buf) {
+    std::vector<hsize_t> dims;
+    Handle set = openDataset(c, file, name, name, dims);
+    const bool shapeOk = components == 1 ? (dims.size() == 1 && dims[0] == n) ||
+                                               (dims.size() == 2 && dims[0] == n && dims[1] == 1)
+                                         : (dims.size() == 2 && dims[0] == n &&
+                                            dims[1] == static_cast<hsize_t>(components));
+    if (!shapeOk) {
+        std::string shape = std::to_string(dims[0]);
+        if (dims.size() == 2) shape += " x " + std::to_string(dims[1]);
+        std::string expected = std::to_string(n);
+        if (components != 1) expected += " x " + std::to_string(components);
+        std::string msg = "dataset '" + name + "' has shape (" + shape + "), expected (" +
+                          expected + ")";
+        if (dims[0] != n) msg += ": attribute 'nParticles' is " + std::to_string(n);
+        if (components != 1 && dims.size() == 2 && dims[0] == n)
+            msg += ": the file holds " + std::to_string(dims[1]) + "-D vectors, not " +
+                   std::to_string(components) + "-D";
+        c.fail(msg);
+    }
+    readValues(c, set.get(), name, memType, cls, n * static_cast<std::size_t>(components), buf);
+}
+
+// Reads a scalar attribute as `memType`; returns false if it does not exist.
+bool readAttribute(const Context& c, hid_t obj, const char* name, hid_t memType, void* value) {
+    htri_t exists = H5Aexists(obj, name);
+    if (exists < 0) c.fail(std::string("cannot query attribute '") + name + "'");
+    if (exists == 0) return false;
+    Handle attr(c.check(H5Aopen(obj, name, H5P_DEFAULT),
+                        std::string("cannot open attribute '") + name + "'"),
+                H5Aclose);
+    Handle space(c.check(H5Aget_space(attr.get()), "cannot read an attribute's shape"), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1)
+        c.fail(std::string("attribute '") + name + "' is not a single value");
+    Handle ftype(c.check(H5Aget_type(attr.get()), "cannot read an attribute's type"), H5Tclose);
+    H5T_class_t cls = H5Tget_class(ftype.get());
+    if (cls != H5T_INTEGER && cls != H5T_FLOAT)
+        c.fail(std::string("attribute '") + name + "' is not a number");
+    c.check(H5Aread(attr.get(), memType, value),
+            (std::string("cannot read attribute '") + name + "'"));
+    return true;
+}
+
+void requireAttribute(const Context& c, hid_t obj, const char* name, hid_t memType, void* value) {
+    if (!readAttribute(c, obj, name, memType, value))
+        c.fail(std::string("missing attribute '") + name + "' (not a sphSuite state file?)");
+}
+
+std::string readStringAttribute(const Context& c, hid_t attr, hid_t ftype,
+                                const std::string& name) {
+    Handle space(c.check(H5Aget_space(attr), "cannot read an attribute's shape"), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1)
+        c.fail("attribute '" + name + "' is not a single string");
+    if (H5Tis_variable_str(ftype) > 0) {
+        Handle mtype(c.check(H5Tcopy(H5T_C_S1), "cannot create a string type"), H5Tclose);
+        H5Tset_size(mtype.get(), H5T_VARIABLE);
+        H5Tset_cset(mtype.get(), H5Tget_cset(ftype));
+        char* ptr = nullptr;
+        c.check(H5Aread(attr, mtype.get(), &ptr), ("cannot read attribute '" + name + "'"));
+        std::string s = ptr ? ptr : "";
+        if (ptr) H5free_memory(ptr);
+        return s;
+    }
+    std::size_t size = H5Tget_size(ftype);
+    Handle mtype(c.check(H5Tcopy(H5T_C_S1), "cannot create a string type"), H5Tclose);
+    H5Tset_size(mtype.get(), size + 1);
+    H5Tset_strpad(mtype.get(), H5T_STR_NULLTERM);
+    H5Tset_cset(mtype.get(), H5Tget_cset(ftype));
+    std::vector<char> buf(size + 1, '\0');
+    c.check(H5Aread(attr, mtype.get(), buf.data()),
+            ("cannot read attribute '" + name + "'"));
+    return std::string(buf.data(), strnlen(buf.data(), buf.size()));
+}
+
+void readInfoEntries(const Context& c, hid_t file, StateInfo& info) {
+    H5O_info_t oinfo;
+#if H5_VERSION_GE(1, 12, 0)
+    c.check(H5Oget_info3(file, &oinfo, H5O_INFO_NUM_ATTRS), "cannot inspect the root group");
+#else
+    c.check(H5Oget_info2(file, &oinfo, H5O_INFO_NUM_ATTRS), "cannot inspect the root group");
+#endif
+    for (hsize_t i = 0; i < oinfo.num_attrs; ++i) {
+        Handle attr(c.check(H5Aopen_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT,
+                                           H5P_DEFAULT),
+                            "cannot open a root attribute"),
+                    H5Aclose);
+        ssize_t len = H5Aget_name(attr.get(), 0, nullptr);
+        if (len < 0) c.fail("cannot read an attribute name");
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        H5Aget_name(attr.get(), name.size(), name.data());
+        name.resize(static_cast<std::size_t>(len));
+        if (reservedAttributes().count(name)) continue;
+        Handle ftype(c.check(H5Aget_type(attr.get()), "cannot read an attribute's type"), H5Tclose);
+        H5T_class_t cls = H5Tget_class(ftype.get());
+        if (cls == H5T_FLOAT || cls == H5T_INTEGER) {
+            double value = 0;
+            readAttribute(c, file, name.c_str(), H5T_NATIVE_DOUBLE, &value);
+            info.scalars[name] = value;
+        } else if (cls == H5T_STRING) {
+            info.strings[name] = readStringAttribute(c, attr.get(), ftype.get(), name);
+        } // other attribute kinds (arrays, compounds) written by other tools are ignored
+    }
+}
+
+void readExtras(const Context& c, hid_t file, std::size_t n, std::vector<ExtraArray>& extras) {
+    extras.clear();
+    if (!hasLink(file, "extra")) return;
+    Handle group(c.check(H5Gopen2(file, "extra", H5P_DEFAULT), "cannot open group '/extra'"),
+                 H5Gclose);
+    H5G_info_t ginfo;
+    c.check(H5Gget_info(group.get(), &ginfo), "cannot inspect group '/extra'");
+
+    // Creation order if the group tracks it (files written here do), else name order.
+    H5_index_t index = H5_INDEX_CRT_ORDER;
+    {
+        Handle gcpl(H5Gget_create_plist(group.get()), H5Pclose);
+        unsigned flags = 0;
+        if (!gcpl.valid() || H5Pget_link_creation_order(gcpl.get(), &flags) < 0 ||
+            !(flags & H5P_CRT_ORDER_INDEXED))
+            index = H5_INDEX_NAME;
+        H5Eclear2(H5E_DEFAULT);
+    }
+    for (hsize_t i = 0; i < ginfo.nlinks; ++i) {
+        ssize_t len = H5Lget_name_by_idx(group.get(), ".", index, H5_ITER_INC, i, nullptr, 0,
+                                         H5P_DEFAULT);
+        if (len < 0) c.fail("cannot read a name in group '/extra'");
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        H5Lget_name_by_idx(group.get(), ".", index, H5_ITER_INC, i, name.data(), name.size(),
+                           H5P_DEFAULT);
+        name.resize(static_cast<std::size_t>(len));
+        const std::string path = "/extra/" + name;
+
+        std::vector<hsize_t> dims;
+        Handle set = openDataset(c, group.get(), path, name, dims);
+        if (dims[0] != n)
+            c.fail("dataset '" + path + "' has " + std::to_string(dims[0]) +
+                   " rows, expected one per particle (" + std::to_string(n) + ")");
+        int components = dims.size() == 2 ? static_cast<int>(dims[1]) : 1;
+        if (components < 1) c.fail("dataset '" + path + "' has no components");
+        int stored = 0;
+        if (readAttribute(c, set.get(), "components", H5T_NATIVE_INT, &stored) &&
+            stored != components)
+            c.fail("dataset '" + path + "' says it has " + std::to_string(stored) +
+                   " components but its shape has " + std::to_string(components));
+        ExtraArray e;
+        e.name = name;
+        e.components = components;
+        e.data.resize(n * static_cast<std::size_t>(components));
+        readValues(c, set.get(), path, H5T_NATIVE_DOUBLE, H5T_FLOAT, e.data.size(),
+                   e.data.data());
+        extras.push_back(std::move(e));
+    }
+}
+
+Handle openForRead(const Context& c) {
+    silenceHdf5();
+    std::error_code ec;
+    if (!fs::exists(c.file, ec)) throw RunError(c.file.string() + ": state file does not exist");
+    if (!fs::is_regular_file(c.file, ec))
+        throw RunError(c.file.string() + ": state file is not a regular file");
+    htri_t isHdf5 = H5Fis_hdf5(c.file.c_str());
+    if (isHdf5 <= 0) {
+        H5Eclear2(H5E_DEFAULT);
+        throw RunError(c.file.string() +
+                       ": not an HDF5 file (truncated or corrupt state file?)");
+    }
+    Handle fapl(c.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a property list"), H5Pclose);
+    H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
+    return Handle(c.check(H5Fopen(c.file.c_str(), H5F_ACC_RDONLY, fapl.get()),
+                          "cannot open state file (corrupt or truncated?)"),
+                  H5Fclose);
+}
+
+} // namespace
+
+template <int D>
+void writeStateFile(const fs::path& file, const ParticleSet<D>& particles, const StateInfo& info,
+                    const std::vector<ExtraArray>& extras) {
+    silenceHdf5();
+    Context c{file};
+    validateForWrite(c, particles, info, extras);
+
+    fs::path tmp = file;
+    tmp += ".tmp";
+    std::error_code ec;
+    if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
+    try {
+        Handle fapl(c.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a property list"),
+                    H5Pclose);
+        c.check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "cannot set close degree");
+        Handle h(c.check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
+                         "cannot create " + tmp.string()),
+                 H5Fclose);
+        writeContents(c, h.get(), particles, info, extras);
+        c.check(H5Fflush(h.get(), H5F_SCOPE_GLOBAL), "cannot flush the file (disk full?)");
+        if (H5Fclose(h.release()) < 0) c.fail("cannot close the file (disk full?)");
+    } catch (...) {
+        std::error_code ignore;
+        fs::remove(tmp, ignore);
+        throw;
+    }
+    commitTempFile(tmp, file);
+}
+
+template <int D>
+void readStateFile(const fs::path& file, ParticleSet<D>& particles, StateInfo& info,
+                   std::vector<ExtraArray>* extras) {
+    Context c{file};
+    Handle h = openForRead(c);
+    const hid_t f = h.get();
+
+    int version = kFormatVersion;
+    readAttribute(c, f, "formatVersion", H5T_NATIVE_INT, &version);
+    if (version > kFormatVersion)
+        c.fail("state file format version " + std::to_string(version) +
+               " is newer than this program reads (" + std::to_string(kFormatVersion) + ")");
+    int dimension = 0;
+    requireAttribute(c, f, "dimension", H5T_NATIVE_INT, &dimension);
+    if (dimension != D)
+        c.fail("the state is " + std::to_string(dimension) + "-D but a " + std::to_string(D) +
+               "-D case is being run (check 'dimension' in constant/physicalProperties)");
+    std::int64_t nParticles = -1;
+    requireAttribute(c, f, "nParticles", H5T_NATIVE_INT64, &nParticles);
+    if (nParticles < 0) c.fail("attribute 'nParticles' is negative");
+    StateInfo in;
+    in.dimension = dimension;
+    requireAttribute(c, f, "time", H5T_NATIVE_DOUBLE, &in.time);
+    requireAttribute(c, f, "step", H5T_NATIVE_INT64, &in.step);
+    requireAttribute(c, f, "deltaT", H5T_NATIVE_DOUBLE, &in.deltaT);
+    readInfoEntries(c, f, in);
+
+    const std::size_t n = static_cast<std::size_t>(nParticles);
+    ParticleSet<D> ps;
+    ps.resize(n);
+    readField(c, f, "x", n, D, H5T_NATIVE_DOUBLE, H5T_FLOAT, ps.x.data());
+    readField(c, f, "v", n, D, H5T_NATIVE_DOUBLE, H5T_FLOAT, ps.v.data());
+    readField(c, f, "rho", n, 1, H5T_NATIVE_DOUBLE, H5T_FLOAT, ps.rho.data());
+    readField(c, f, "mass", n, 1, H5T_NATIVE_DOUBLE, H5T_FLOAT, ps.mass.data());
+    readField(c, f, "h", n, 1, H5T_NATIVE_DOUBLE, H5T_FLOAT, ps.h.data());
+    readField(c, f, "type", n, 1, H5T_NATIVE_UINT8, H5T_INTEGER, ps.type.data());
+    readField(c, f, "id", n, 1, H5T_NATIVE_INT64, H5T_INTEGER, ps.id.data());
+    readField(c, f, "level", n, 1, H5T_NATIVE_INT8, H5T_INTEGER, ps.level.data());
+    for (std::size_t i = 0; i < n; ++i)
+        if (ps.type[i] > static_cast<std::uint8_t>(ParticleType::body))
+            c.fail("dataset 'type' holds " + std::to_string(int(ps.type[i])) + " at particle " +
+                   std::to_string(i) + " (expected 0 fluid, 1 wall or 2 body)");
+
+    std::vector<ExtraArray> ex;
+    if (extras) readExtras(c, f, n, ex);
+
+    // Only now, with everything read and checked, replace the caller's data.
+    particles = std::move(ps);
+    info = std::move(in);
+    if (extras) *extras = std::move(ex);
+}
+
+int stateFileDimension(const fs::path& file) {
+    Context c{file};
+    Handle h = openForRead(c);
+    int dimension = 0;
+    requireAttribute(c, h.get(), "dimension", H5T_NATIVE_INT, &dimension);
+    if (dimension != 2 && dimension != 3)
+        c.fail("attribute 'dimension' is " + std::to_string(dimension) + ", expected 2 or 3");
+    return dimension;
+}
+
+template void writeStateFile<2>(const fs::path&, const ParticleSet<2>&, const StateInfo&,
+                                const std::vector<ExtraArray>&);
+template void writeStateFile<3>(const fs::path&, const ParticleSet<3>&, const StateInfo&,
+                                const std::vector<ExtraArray>&);
+template void readStateFile<2>(const fs::path&, ParticleSet<2>&, StateInfo&,
+                               std::vector<ExtraArray>*);
+template void readStateFile<3>(const fs::path&, ParticleSet<3>&, StateInfo&,
+                               std::vector<ExtraArray>*);
+
+} // namespace sph

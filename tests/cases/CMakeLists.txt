@@ -1,0 +1,79 @@
+# Case tests: the programs run on small cases, then sphCheck measures the result.
+#   integration: tutorials end to end at a coarse dp, restart, guard, bad input
+#   physics:     still water and dam break against hydrostatics and the experiment
+#   long:        the same at the tutorials' full resolution and duration (not in ./Alltest)
+add_executable(sphCheck sphCheck.cpp)
+target_link_libraries(sphCheck PRIVATE sphIO)
+
+set(T ${PROJECT_SOURCE_DIR}/tutorials)
+set(W ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(S ${CMAKE_CURRENT_SOURCE_DIR})
+set(ENV_VARS "SPH_BIN=$<TARGET_FILE_DIR:sphFoam>;SPH_CHECK=$<TARGET_FILE:sphCheck>;OMP_NUM_THREADS=2")
+
+function(sph_case_run name labels)
+  add_test(NAME ${name} COMMAND ${S}/runCase.sh ${W}/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "${ENV_VARS}" FIXTURES_SETUP ${name})
+endfunction()
+function(sph_case_check name fixture labels)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "${ENV_VARS}" FIXTURES_REQUIRED ${fixture})
+endfunction()
+
+# ---- tutorials end to end at a coarse dp, and ParaView/VTK loads what they wrote
+set(PVD_CHECK ${PROJECT_SOURCE_DIR}/scripts/check-pvd.py)
+sph_case_run(tutorial_damBreak2D integration ${T}/damBreak/damBreak2D
+  system/preProcessDict:dp=0.05 system/controlDict:endTime=0.2 system/controlDict:writeInterval=0.05)
+sph_case_check(tutorial_damBreak2D_pvd tutorial_damBreak2D integration python3 ${PVD_CHECK} ${W}/tutorial_damBreak2D)
+sph_case_check(tutorial_damBreak2D_inside tutorial_damBreak2D integration
+  $<TARGET_FILE:sphCheck> inside ${W}/tutorial_damBreak2D 0 0 4 4)
+sph_case_check(tutorial_damBreak2D_mass tutorial_damBreak2D integration
+  $<TARGET_FILE:sphCheck> mass ${W}/tutorial_damBreak2D)
+
+sph_case_run(tutorial_damBreak3D integration ${T}/damBreak/damBreak3D
+  system/controlDict:endTime=0.05 system/controlDict:writeInterval=0.025)
+sph_case_check(tutorial_damBreak3D_pvd tutorial_damBreak3D integration python3 ${PVD_CHECK} ${W}/tutorial_damBreak3D)
+sph_case_check(tutorial_damBreak3D_mass tutorial_damBreak3D integration
+  $<TARGET_FILE:sphCheck> mass ${W}/tutorial_damBreak3D)
+
+sph_case_run(tutorial_stillWater2D integration ${T}/stillWater/stillWater2D
+  system/preProcessDict:dp=0.05 system/controlDict:endTime=0.2 system/controlDict:writeInterval=0.1)
+sph_case_check(tutorial_stillWater2D_pvd tutorial_stillWater2D integration python3 ${PVD_CHECK} ${W}/tutorial_stillWater2D)
+
+# ---- restart gives bit-identical particles (symplectic and Verlet)
+add_test(NAME restart_symplectic COMMAND ${S}/restart.sh ${W}/restart_symplectic ${T}/damBreak/damBreak2D 0.1 0.2
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05)
+add_test(NAME restart_verlet COMMAND ${S}/restart.sh ${W}/restart_verlet ${T}/damBreak/damBreak2D 0.1 0.2
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05 system/sphSchemes:timeScheme=verlet)
+set_tests_properties(restart_symplectic restart_verlet PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
+# ---- the stability guard stops a fixed deltaT far above the CFL limit (about 1e-4 s here)
+add_test(NAME guard_fixedDeltaT COMMAND ${S}/guard.sh ${W}/guard_fixedDeltaT ${T}/damBreak/damBreak2D
+  system/preProcessDict:dp=0.05 system/controlDict:endTime=0.5 system/controlDict:deltaT=0.004)
+set_tests_properties(guard_fixedDeltaT PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
+# ---- bad input through the programs: one line on stderr, the case untouched
+add_test(NAME badInput_sphFoam_unknownKey COMMAND ${S}/badInput.sh ${W}/bad1 ${T}/damBreak/damBreak2D sphFoam
+  system/controlDict:endTme=1)
+add_test(NAME badInput_sphPreProcess_negativeDp COMMAND ${S}/badInput.sh ${W}/bad2 ${T}/damBreak/damBreak2D sphPreProcess
+  system/preProcessDict:dp=-0.01)
+set_tests_properties(badInput_sphFoam_unknownKey badInput_sphPreProcess_negativeDp PROPERTIES LABELS integration
+  ENVIRONMENT "${ENV_VARS}")
+
+# ---- physics: still water for 5 s at the tutorial's dp 0.025 (tens of thousands of steps)
+sph_case_run(physics_stillWater2D physics ${T}/stillWater/stillWater2D system/controlDict:writeInterval=1)
+# 5 % below the first kernel layer under the surface, speeds under 2 % of sqrt(g H) (issue #2)
+sph_case_check(physics_stillWater2D_hydrostatic physics_stillWater2D physics
+  $<TARGET_FILE:sphCheck> hydrostatic ${W}/physics_stillWater2D 5 1.0 0.05 0.02)
+sph_case_check(physics_stillWater2D_inside physics_stillWater2D physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D 0 0 2 2)
+
+# ---- physics: dam break at the tutorial's dp 0.02 against Koshizuka & Oka (1996)
+sph_case_run(physics_damBreak2D physics ${T}/damBreak/damBreak2D system/controlDict:endTime=0.8
+  system/controlDict:writeInterval=0.02)
+# Tolerance on the RMS front error: 0.1 H (0.2 m). Koshizuka & Oka's front lags an ideal
+# release (the gate takes a finite time to lift and the bed adds friction), which SPH with
+# an instantaneous release does not model; docs/validation.md shows the measured table.
+sph_case_check(physics_damBreak2D_front physics_damBreak2D physics
+  $<TARGET_FILE:sphCheck> front ${W}/physics_damBreak2D ${T}/damBreak/damBreak2D/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.1)
+sph_case_check(physics_damBreak2D_inside physics_damBreak2D physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_damBreak2D 0 0 4 4)

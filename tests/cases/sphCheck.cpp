@@ -1,0 +1,261 @@
+// sphCheck: measures written time folders against analytic solutions and experiments, for the
+// case tests of tests/cases. Each sub-command prints what it measured and exits non-zero if a
+// check fails. It reads state.h5 with the suite's reader but computes everything itself.
+//
+//   sphCheck hydrostatic CASE TIME X TOL SPEEDFRAC   pressure on the vertical line x = X (2-D)
+//   sphCheck front CASE DATAFILE X0 H TOL            dam-break surge front vs measurement (2-D)
+//   sphCheck inside CASE XMIN YMIN [ZMIN] XMAX YMAX [ZMAX]   fluid stays in the tank, all times
+//   sphCheck mass CASE                               total mass equal in every time folder
+//   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
+#include "io/StateFile.h"
+#include "io/TimeFolders.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace sph;
+namespace fs = std::filesystem;
+
+namespace {
+
+template <int D>
+struct Loaded {
+    ParticleSet<D> P;
+    StateInfo info;
+};
+
+template <int D>
+Loaded<D> load(const fs::path& file) {
+    Loaded<D> l;
+    readStateFile<D>(file, l.P, l.info);
+    return l;
+}
+
+double attr(const StateInfo& info, const char* name) {
+    auto it = info.scalars.find(name);
+    if (it == info.scalars.end()) throw std::runtime_error(std::string("state.h5 lacks attribute ") + name);
+    return it->second;
+}
+
+double wendland2D(double r, double h) {
+    const double q = r / h;
+    if (q >= 2) return 0;
+    const double t = 1 - 0.5 * q;
+    return 7.0 / (4 * std::numbers::pi * h * h) * t * t * t * t * (2 * q + 1);
+}
+
+// Still water: Shepard-interpolated pressure (Tait, from each fluid particle's density) at
+// points of the vertical line x = X, from the floor to 2h below the free surface, against
+// rho0 g (H - z) with H the measured free surface (highest fluid particle + dp/2).
+int hydrostatic(const fs::path& caseDir, const std::string& time, double X, double tol, double speedFrac) {
+    auto L = load<2>(caseDir / time / "state.h5");
+    const auto& P = L.P;
+    const double rho0 = attr(L.info, "rho0"), B = attr(L.info, "B"), gamma = attr(L.info, "gamma");
+    const double dp = attr(L.info, "dp"), h = attr(L.info, "h");
+    const double g = 9.81;
+    double H = -1e30, floor = 1e30, vmax = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        H = std::max(H, P.x[i][1] + 0.5 * dp);
+        floor = std::min(floor, P.x[i][1] - 0.5 * dp);
+        vmax = std::max(vmax, norm(P.v[i]));
+    }
+    const double depth = H - floor;
+    int failures = 0;
+    double worst = 0;
+    std::printf("hydrostatic: t = %s, step %lld, surface H = %.4f m, floor %.4f m, line x = %.3f m\n", time.c_str(),
+                (long long)L.info.step, H, floor, X);
+    std::printf("  %8s %12s %12s %8s\n", "z [m]", "p [Pa]", "rho g(H-z)", "error");
+    for (double z = floor + 0.5 * dp; z < H - 2 * h; z += 2 * dp) {
+        double sw = 0, sp = 0;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+            if (P.type[i] != 0) continue;
+            const double dx = P.x[i][0] - X, dz = P.x[i][1] - z;
+            const double w = wendland2D(std::sqrt(dx * dx + dz * dz), h);
+            if (w == 0) continue;
+            const double V = P.mass[i] / P.rho[i];
+            sw += w * V;
+            sp += w * V * B * (std::pow(P.rho[i] / rho0, gamma) - 1);
+        }
+        const double p = sp / sw, ref = rho0 * g * (H - z);
+        const double err = std::fabs(p - ref) / ref;
+        worst = std::max(worst, err);
+        if (err > tol) ++failures;
+        std::printf("  %8.4f %12.1f %12.1f %7.2f%%%s\n", z, p, ref, 100 * err, err > tol ? "  <-- over tolerance" : "");
+    }
+    const double vRef = std::sqrt(g * depth);
+    std::printf("  worst pressure error %.2f %% (tolerance %.1f %%); largest fluid speed %.4g m/s = %.3f %% of "
+                "sqrt(g H) (limit %.1f %%)\n",
+                100 * worst, 100 * tol, vmax, 100 * vmax / vRef, 100 * speedFrac);
+    if (vmax > speedFrac * vRef) ++failures;
+    return failures ? 1 : 0;
+}
+
+// Dam break: front = largest x of fluid particles touching the floor (centre below the
+// lowest fluid particle + 2 dp), plus dp/2, at every written time, against the measured front
+// (linear interpolation) and Ritter's bound x0 + 2 sqrt(g H) t (the ideal-fluid front speed).
+int front(const fs::path& caseDir, const fs::path& dataFile, double x0, double H, double tol) {
+    std::vector<std::pair<double, double>> data;
+    {
+        std::ifstream in(dataFile);
+        std::string line;
+        while (std::getline(in, line)) {
+            std::istringstream s(line);
+            double t, x;
+            if (s >> t >> x) data.emplace_back(t, x);
+        }
+    }
+    if (data.size() < 2) throw std::runtime_error("no data in " + dataFile.string());
+    const double g = 9.81;
+    int failures = 0, compared = 0;
+    double sumSq = 0, worst = 0;
+    std::printf("front: %8s %10s %10s %10s %8s\n", "t [s]", "x sph [m]", "x exp [m]", "Ritter", "err/H");
+    for (const auto& tf : listTimeFolders(caseDir)) {
+        if (!fs::exists(tf.path / "state.h5") || tf.time <= 0) continue;
+        auto L = load<2>(tf.path / "state.h5");
+        const double dp = attr(L.info, "dp");
+        double floor = 1e30;
+        for (std::size_t i = 0; i < L.P.size(); ++i)
+            if (L.P.type[i] == 0) floor = std::min(floor, L.P.x[i][1]);
+        double xf = -1e30;
+        for (std::size_t i = 0; i < L.P.size(); ++i)
+            if (L.P.type[i] == 0 && L.P.x[i][1] < floor + 2 * dp) xf = std::max(xf, L.P.x[i][0] + 0.5 * dp);
+        const double ritter = x0 + 2 * std::sqrt(g * H) * tf.time;
+        if (xf > ritter + dp) {
+            ++failures;
+            std::printf("  front %.4f m ahead of Ritter's bound %.4f m at t = %g\n", xf, ritter, tf.time);
+        }
+        if (tf.time < data.front().first || tf.time > data.back().first) continue;
+        auto it = std::lower_bound(data.begin(), data.end(), std::make_pair(tf.time, -1e30));
+        if (it == data.begin()) ++it;
+        const auto a = *(it - 1), b = *it;
+        const double xe = a.second + (b.second - a.second) * (tf.time - a.first) / (b.first - a.first);
+        const double err = (xf - xe) / H;
+        sumSq += err * err;
+        worst = std::max(worst, std::fabs(err));
+        ++compared;
+        std::printf("       %8.3f %10.4f %10.4f %10.4f %+8.4f\n", tf.time, xf, xe, ritter, err);
+    }
+    if (compared < 5) {
+        std::printf("  only %d written times inside the measured range\n", compared);
+        return 1;
+    }
+    const double rms = std::sqrt(sumSq / compared);
+    std::printf("  %d times compared: RMS error %.4f H, worst %.4f H (tolerance on the RMS %.3f H)\n", compared, rms,
+                worst, tol);
+    if (rms > tol) ++failures;
+    return failures ? 1 : 0;
+}
+
+template <int D>
+int inside(const fs::path& caseDir, const double* lo, const double* hi) {
+    int failures = 0, folders = 0;
+    for (const auto& tf : listTimeFolders(caseDir)) {
+        if (!fs::exists(tf.path / "state.h5")) continue;
+        auto L = load<D>(tf.path / "state.h5");
+        ++folders;
+        for (std::size_t i = 0; i < L.P.size(); ++i) {
+            if (L.P.type[i] != 0) continue;
+            for (int k = 0; k < D; ++k)
+                if (L.P.x[i][k] < lo[k] || L.P.x[i][k] > hi[k]) {
+                    if (failures++ < 5)
+                        std::printf("  t = %g: fluid particle %lld outside the tank on axis %d (%g)\n", tf.time,
+                                    (long long)L.P.id[i], k, L.P.x[i][k]);
+                    break;
+                }
+        }
+        const auto ex = L.info.scalars.find("excluded");
+        if (ex != L.info.scalars.end() && ex->second != 0) {
+            std::printf("  t = %g: %g particles excluded\n", tf.time, ex->second);
+            ++failures;
+        }
+    }
+    std::printf("inside: %d time folders, %d fluid particles found outside the tank\n", folders, failures);
+    return failures || folders == 0 ? 1 : 0;
+}
+
+template <int D>
+int mass(const fs::path& caseDir) {
+    double m0 = -1;
+    std::size_t n0 = 0;
+    int folders = 0, failures = 0;
+    for (const auto& tf : listTimeFolders(caseDir)) {
+        if (!fs::exists(tf.path / "state.h5")) continue;
+        auto L = load<D>(tf.path / "state.h5");
+        double m = 0;
+        for (double mi : L.P.mass) m += mi;
+        if (m0 < 0) {
+            m0 = m;
+            n0 = L.P.size();
+        }
+        ++folders;
+        if (m != m0 || L.P.size() != n0) {
+            ++failures;
+            std::printf("  t = %g: mass %.17g (initial %.17g), particles %zu (initial %zu)\n", tf.time, m, m0,
+                        L.P.size(), n0);
+        }
+    }
+    std::printf("mass: %d time folders, total mass %.17g kg, %d differ\n", folders, m0, failures);
+    return failures || folders < 2 ? 1 : 0;
+}
+
+template <int D>
+int identical(const fs::path& a, const fs::path& b) {
+    auto A = load<D>(a), Bs = load<D>(b);
+    if (A.P.size() != Bs.P.size()) {
+        std::printf("identical: %zu vs %zu particles\n", A.P.size(), Bs.P.size());
+        return 1;
+    }
+    std::size_t diff = 0;
+    for (std::size_t i = 0; i < A.P.size(); ++i) {
+        bool same = A.P.id[i] == Bs.P.id[i] && A.P.rho[i] == Bs.P.rho[i] && A.P.mass[i] == Bs.P.mass[i];
+        for (int k = 0; k < D; ++k) same = same && A.P.x[i][k] == Bs.P.x[i][k] && A.P.v[i][k] == Bs.P.v[i][k];
+        diff += !same;
+    }
+    std::printf("identical: %zu particles, %zu differ; time %.17g vs %.17g, step %lld vs %lld\n", A.P.size(), diff,
+                A.info.time, Bs.info.time, (long long)A.info.step, (long long)Bs.info.step);
+    return diff || A.info.time != Bs.info.time || A.info.step != Bs.info.step ? 1 : 0;
+}
+
+int dimensionOf(const fs::path& caseDir) {
+    for (const auto& tf : listTimeFolders(caseDir))
+        if (fs::exists(tf.path / "state.h5")) return stateFileDimension(tf.path / "state.h5");
+    throw std::runtime_error("no state.h5 in " + caseDir.string());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const std::string cmd = argc > 1 ? argv[1] : "";
+        if (cmd == "hydrostatic" && argc == 7)
+            return hydrostatic(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
+        if (cmd == "front" && argc == 7)
+            return front(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
+        if (cmd == "inside" && (argc == 7 || argc == 9)) {
+            const int D = (argc - 3) / 2;
+            double lo[3], hi[3];
+            for (int k = 0; k < D; ++k) {
+                lo[k] = std::stod(argv[3 + k]);
+                hi[k] = std::stod(argv[3 + D + k]);
+            }
+            return D == 2 ? inside<2>(argv[2], lo, hi) : inside<3>(argv[2], lo, hi);
+        }
+        if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
+        if (cmd == "identical" && argc == 4)
+            return stateFileDimension(argv[2]) == 2 ? identical<2>(argv[2], argv[3]) : identical<3>(argv[2], argv[3]);
+        std::cerr << "usage: see the header of tests/cases/sphCheck.cpp\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "sphCheck: " << e.what() << "\n";
+        return 2;
+    }
+}
