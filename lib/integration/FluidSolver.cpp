@@ -78,30 +78,54 @@ void FluidSolver<D>::excludeOutside() {
 template <int D>
 void FluidSolver<D>::sortByCell() {
     grid_.sort(P_.x, perm_);
-    std::vector<Vec<D>> sv;
-    std::vector<Real> sr;
-    applyPermutation(P_.x, perm_, sv);
-    applyPermutation(P_.v, perm_, sv);
-    applyPermutation(P_.rho, perm_, sr);
-    applyPermutation(P_.mass, perm_, sr);
-    applyPermutation(P_.h, perm_, sr);
-    std::vector<std::uint8_t> st;
-    applyPermutation(P_.type, perm_, st);
-    std::vector<std::int64_t> si;
-    applyPermutation(P_.id, perm_, si);
-    std::vector<std::int8_t> sl;
-    applyPermutation(P_.level, perm_, sl);
-    if (!vPrev_.empty()) {
-        applyPermutation(vPrev_, perm_, sv);
-        applyPermutation(rhoPrev_, perm_, sr);
+    const std::size_t n = P_.size();
+    const bool verlet = !vPrev_.empty();
+    const bool midStep = xStart_.size() == n;   // a re-sort in the middle of a step
+    ParticleSet<D>& S = sorted_;
+    S.resize(n);
+    if (verlet) {
+        vPrevSorted_.resize(n);
+        rhoPrevSorted_.resize(n);
     }
-    if (xStart_.size() == P_.size()) {   // a re-sort in the middle of a step
-        applyPermutation(xStart_, perm_, sv);
-        applyPermutation(vStart_, perm_, sv);
-        applyPermutation(rhoStart_, perm_, sr);
+    if (midStep) {
+        xStartSorted_.resize(n);
+        vStartSorted_.resize(n);
+        rhoStartSorted_.resize(n);
     }
     Real vmax2 = 0;
-    for (std::size_t i = 0; i < P_.size(); ++i) vmax2 = std::max(vmax2, norm2(P_.v[i]));
+    // One pass gathers every array into the cell order (one parallel region per sort).
+#pragma omp parallel for schedule(static) reduction(max : vmax2)
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t o = perm_[k];
+        S.x[k] = P_.x[o];
+        S.v[k] = P_.v[o];
+        S.rho[k] = P_.rho[o];
+        S.mass[k] = P_.mass[o];
+        S.h[k] = P_.h[o];
+        S.type[k] = P_.type[o];
+        S.id[k] = P_.id[o];
+        S.level[k] = P_.level[o];
+        if (verlet) {
+            vPrevSorted_[k] = vPrev_[o];
+            rhoPrevSorted_[k] = rhoPrev_[o];
+        }
+        if (midStep) {
+            xStartSorted_[k] = xStart_[o];
+            vStartSorted_[k] = vStart_[o];
+            rhoStartSorted_[k] = rhoStart_[o];
+        }
+        vmax2 = std::max(vmax2, norm2(P_.v[o]));
+    }
+    std::swap(P_, S);
+    if (verlet) {
+        vPrev_.swap(vPrevSorted_);
+        rhoPrev_.swap(rhoPrevSorted_);
+    }
+    if (midStep) {
+        xStart_.swap(xStartSorted_);
+        vStart_.swap(vStartSorted_);
+        rhoStart_.swap(rhoStartSorted_);
+    }
     maxSpeedAtSort_ = std::sqrt(vmax2);
 }
 

@@ -104,6 +104,10 @@ private:
     std::vector<std::int64_t> excluded_;
     std::size_t lastExcluded_ = 0;
     std::vector<std::uint32_t> perm_;
+    // Gather targets of the cell sort, kept between steps so sorting allocates nothing.
+    ParticleSet<D> sorted_;
+    std::vector<Vec<D>> vPrevSorted_, xStartSorted_, vStartSorted_;
+    std::vector<Real> rhoPrevSorted_, rhoStartSorted_;
     StepTimings t_;
 };
 

@@ -36,8 +36,8 @@ void CellGrid<D>::sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>&
     for (std::size_t i = 0; i < n; ++i) ++start_[cellIdx_[i] + 1];
     for (std::int64_t c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
     perm.resize(n);
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) perm[fill[cellIdx_[i]]++] = static_cast<std::uint32_t>(i);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) perm[fill_[cellIdx_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template class CellGrid<2>;

@@ -76,6 +76,7 @@ private:
     std::int64_t nCells_ = 0;
     std::vector<std::uint32_t> start_;   // nCells + 1 offsets into the sorted order
     std::vector<std::uint32_t> cellIdx_; // scratch: cell of each particle (old order)
+    std::vector<std::uint32_t> fill_;    // scratch: next free slot of each cell
 };
 
 // Applies perm (perm[k] = old index of new position k) to an array, using scratch storage.
