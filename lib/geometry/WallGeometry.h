@@ -1,0 +1,74 @@
+#pragma once
+// Walls made of fixed particles on the case lattice. A wall knows which lattice points are
+// its particles and on which side of it fluid may be (its fluidSide region: the inside of a
+// tank, the outside of an obstacle). Box walls are implemented here; surface walls
+// (CGAL, from constant/triSurface) are meant to be further implementations.
+
+#include "core/Settings.h"
+#include "geometry/Lattice.h"
+#include "geometry/Region.h"
+
+#include <string>
+#include <vector>
+
+namespace sph::geometry {
+
+template <int D>
+class WallGeometry {
+public:
+    virtual ~WallGeometry() = default;
+    // Appends the lattice indices of this wall's particles, nLayers thick, to out.
+    virtual void generate(const Lattice<D>& lattice, int nLayers,
+                          std::vector<Index<D>>& out) const = 0;
+    // Where fluid may lie as far as this wall is concerned.
+    virtual const Region<D>& fluidSide() const = 0;
+    // The point the case lattice is anchored to when this is the first wall.
+    virtual Vec<D> anchor() const = 0;
+};
+
+// Face bit of BoxFace (core/Settings.h) for axis k, side 0 = min, 1 = max.
+inline unsigned boxFaceBit(int axis, int side) { return 1u << (2 * axis + side); }
+
+// The lattice indices of the wall particles of a box tank with inner faces min..max: every
+// lattice point within nLayers*dp outside the inner box (corners filled), except the slab of
+// each open face; side walls stop at the inner box's extent on an open side. Axis 0 fastest.
+template <int D>
+void boxWallIndices(const Lattice<D>& lattice, const Vec<D>& min, const Vec<D>& max,
+                    unsigned openFaces, int nLayers, std::vector<Index<D>>& out) {
+    Index<D> innerLo, innerHi, lo, hi;
+    for (int k = 0; k < D; ++k) {
+        const IndexRange r = lattice.inside(k, min[k], max[k]);
+        innerLo[k] = r.lo;
+        innerHi[k] = r.hi;
+        lo[k] = (openFaces & boxFaceBit(k, 0)) ? r.lo : r.lo - nLayers;
+        hi[k] = (openFaces & boxFaceBit(k, 1)) ? r.hi : r.hi + nLayers;
+    }
+    forEachIndex<D>(lo, hi, [&](const Index<D>& i) {
+        bool inner = true;
+        for (int k = 0; k < D; ++k)
+            if (i[k] < innerLo[k] || i[k] > innerHi[k]) inner = false;
+        if (!inner) out.push_back(i);
+    });
+}
+
+template <int D>
+class BoxWall final : public WallGeometry<D> {
+public:
+    BoxWall(const Vec<D>& min, const Vec<D>& max, unsigned openFaces, Real tol)
+        : min_(min), max_(max), open_(openFaces), inside_(min, max, tol) {}
+
+    void generate(const Lattice<D>& lattice, int nLayers,
+                  std::vector<Index<D>>& out) const override {
+        boxWallIndices<D>(lattice, min_, max_, open_, nLayers, out);
+    }
+    // Fluid may fill the inner box (also below an open face: never beyond the box).
+    const Region<D>& fluidSide() const override { return inside_; }
+    Vec<D> anchor() const override { return min_; }
+
+private:
+    Vec<D> min_, max_;
+    unsigned open_;
+    BoxRegion<D> inside_;
+};
+
+} // namespace sph::geometry
