@@ -29,7 +29,7 @@ std::optional<GuardFailure> checkParticles(const ParticleSet<D>& p, Real rho0, c
         s << "rho = " << p.rho[first] << ", |U| = " << norm(p.v[first]);
     } else {
         f.check = "density out of band";
-        s << "rho = " << p.rho[first] << " kg/m^" << D << ", allowed [" << lo << ", " << hi << "]";
+        s << "rho = " << p.rho[first] << " kg/m^3, allowed [" << lo << ", " << hi << "]";
     }
     s << " (" << (p.type[first] == 0 ? "fluid" : p.type[first] == 1 ? "wall" : "body") << " particle)";
     f.detail = s.str();
