@@ -158,7 +158,7 @@ public:
 #ifdef _OPENMP
             << "Threads: " << omp_get_max_threads() << "\n"
 #endif
-            << "\nStarting time loop\n\n";
+            << "\nStarting time loop\n\n" << std::flush;
         const double initialMass = solver_->mass();
 
         WriteClock wc{c.writeControl, c.startTime, c.writeInterval};
@@ -206,11 +206,11 @@ public:
                     << "ExecutionTime = " << std::setprecision(4) << clock_.executionTime() << " s  ClockTime = "
                     << std::setprecision(4) << clock << " s  (" << std::setprecision(3) << 100 * done << " %, about "
                     << formatDuration(done > 0 ? clock * (1 - done) / done : 0) << " left)\n\n"
-                    << std::setprecision(6);
+                    << std::setprecision(6) << std::flush;  // the log is followed while it runs
                 lastProgress = clock;
             } else if (clock_.clockTime() - lastProgress > 30) {
                 lastProgress = clock_.clockTime();
-                out << "  ... Time = " << time_ << ", step " << step_ << ", deltaT = " << dt << "\n";
+                out << "  ... Time = " << time_ << ", step " << step_ << ", deltaT = " << dt << std::endl;
             }
             if (solver_->lastExcludedCount() > 0)
                 out << "  excluded " << solver_->lastExcludedCount() << " particle(s) that left the domain at Time = "

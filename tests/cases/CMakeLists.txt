@@ -8,7 +8,9 @@ target_link_libraries(sphCheck PRIVATE sphIO)
 set(T ${PROJECT_SOURCE_DIR}/tutorials)
 set(W ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(S ${CMAKE_CURRENT_SOURCE_DIR})
-set(ENV_VARS "SPH_BIN=$<TARGET_FILE_DIR:sphFoam>;SPH_CHECK=$<TARGET_FILE:sphCheck>;OMP_NUM_THREADS=2")
+# One thread per test: ctest runs two tests at once on the two cores, and OpenMP threads that
+# wait on a busy core slow a run many times over. threads_identical checks 1 against 2 threads.
+set(ENV_VARS "SPH_BIN=$<TARGET_FILE_DIR:sphFoam>;SPH_CHECK=$<TARGET_FILE:sphCheck>;OMP_NUM_THREADS=1")
 
 function(sph_case_run name labels)
   add_test(NAME ${name} COMMAND ${S}/runCase.sh ${W}/${name} ${ARGN})
@@ -45,6 +47,13 @@ add_test(NAME restart_symplectic COMMAND ${S}/restart.sh ${W}/restart_symplectic
 add_test(NAME restart_verlet COMMAND ${S}/restart.sh ${W}/restart_verlet ${T}/damBreak/damBreak2D 0.1 0.2
   system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05 system/sphSchemes:timeScheme=verlet)
 set_tests_properties(restart_symplectic restart_verlet PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
+# ---- the thread count does not change a result (2-D dam break, 3-D dam break)
+add_test(NAME threads_identical_2D COMMAND ${S}/threads.sh ${W}/threads_2D ${T}/damBreak/damBreak2D 0.1
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05)
+add_test(NAME threads_identical_3D COMMAND ${S}/threads.sh ${W}/threads_3D ${T}/damBreak/damBreak3D 0.02
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.01)
+set_tests_properties(threads_identical_2D threads_identical_3D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 
 # ---- the stability guard stops a fixed deltaT far above the CFL limit (about 1e-4 s here)
 add_test(NAME guard_fixedDeltaT COMMAND ${S}/guard.sh ${W}/guard_fixedDeltaT ${T}/damBreak/damBreak2D
