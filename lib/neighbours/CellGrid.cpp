@@ -6,8 +6,10 @@
 namespace sph {
 
 template <int D>
-void CellGrid<D>::setup(const Vec<D>& lo, const Vec<D>& hi, Real cellSize) {
-    if (!(cellSize > 0)) throw std::invalid_argument("CellGrid: cell size must be positive");
+void CellGrid<D>::setup(const Vec<D>& lo, const Vec<D>& hi, Real radius, int cellsPerRadius) {
+    if (!(radius > 0) || cellsPerRadius < 1) throw std::invalid_argument("CellGrid: radius and cells per radius must be positive");
+    k_ = cellsPerRadius;
+    const Real cellSize = radius / cellsPerRadius;
     lo_ = lo;
     cellSize_ = cellSize;
     invCell_ = 1 / cellSize;

@@ -1,9 +1,11 @@
 #pragma once
-// Cell-linked list (DualSPHysics style): square/cubic cells at least one kernel support wide
-// over the fixed domain, particles sorted by cell with a stable counting sort so that each
-// cell's particles are contiguous in memory. Cells are numbered with x fastest, so the three
-// cells of one row of a neighbour stencil form one contiguous particle range: 3 ranges per
-// particle in 2-D, 9 in 3-D. One sort serves every term of every force evaluation of a step.
+// Cell-linked list (DualSPHysics style): square/cubic cells of 1/k of the search radius over
+// the fixed domain, particles sorted by cell with a stable counting sort so that each cell's
+// particles are contiguous in memory. A particle's neighbours lie in the (2k+1)^D cells around
+// its own; cells are numbered with x fastest, so the 2k+1 cells of one stencil row form one
+// contiguous particle range. k = 1 (cells one radius wide) tests 27 cell volumes of radius^3
+// in 3-D; k = 2 tests 15.6 of them, 42 % fewer candidate pairs for 25 ranges instead of 9.
+// One sort serves every term of every force evaluation of a step.
 
 #include "core/Config.h"
 #include "core/Vec.h"
@@ -16,8 +18,9 @@ namespace sph {
 template <int D>
 class CellGrid {
 public:
-    // Cells of size >= cellSize covering [lo, hi].
-    void setup(const Vec<D>& lo, const Vec<D>& hi, Real cellSize);
+    // Cells of size >= radius / cellsPerRadius covering [lo, hi]; pairs closer than radius are
+    // always in neighbouring stencil cells.
+    void setup(const Vec<D>& lo, const Vec<D>& hi, Real radius, int cellsPerRadius = 1);
 
     // Stable counting sort of positions into cells. On return perm[k] is the old index of the
     // particle that goes to position k, and cellStart() is valid for the sorted order.
@@ -25,6 +28,7 @@ public:
     void sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm);
 
     Real cellSize() const { return cellSize_; }
+    int cellsPerRadius() const { return k_; }
     std::int64_t cellCount() const { return nCells_; }
     const int* cellsPerAxis() const { return n_; }
     const std::vector<std::uint32_t>& cellStart() const { return start_; }
@@ -44,24 +48,25 @@ public:
     // cell containing xi (including it). Ranges are visited in a fixed order (deterministic).
     template <class Fn>
     SPH_HOST_DEVICE void forEachNeighbourRange(const Vec<D>& xi, Fn&& fn) const {
+        const int k = k_;
         const int cx = coord(xi, 0);
-        const int x0 = cx > 0 ? cx - 1 : 0;
-        const int x1 = cx + 1 < n_[0] ? cx + 1 : n_[0] - 1;
+        const int x0 = cx - k > 0 ? cx - k : 0;
+        const int x1 = cx + k < n_[0] ? cx + k : n_[0] - 1;
         const std::uint32_t* s = start_.data();
         if constexpr (D == 2) {
             const int cy = coord(xi, 1);
-            for (int y = cy - 1; y <= cy + 1; ++y) {
-                if (y < 0 || y >= n_[1]) continue;
+            const int y0 = cy - k > 0 ? cy - k : 0, y1 = cy + k < n_[1] ? cy + k : n_[1] - 1;
+            for (int y = y0; y <= y1; ++y) {
                 const std::int64_t row = std::int64_t(y) * n_[0];
                 fn(s[row + x0], s[row + x1 + 1]);
             }
         } else {
             const int cy = coord(xi, 1);
             const int cz = coord(xi, 2);
-            for (int z = cz - 1; z <= cz + 1; ++z) {
-                if (z < 0 || z >= n_[2]) continue;
-                for (int y = cy - 1; y <= cy + 1; ++y) {
-                    if (y < 0 || y >= n_[1]) continue;
+            const int y0 = cy - k > 0 ? cy - k : 0, y1 = cy + k < n_[1] ? cy + k : n_[1] - 1;
+            const int z0 = cz - k > 0 ? cz - k : 0, z1 = cz + k < n_[2] ? cz + k : n_[2] - 1;
+            for (int z = z0; z <= z1; ++z) {
+                for (int y = y0; y <= y1; ++y) {
                     const std::int64_t row = (std::int64_t(z) * n_[1] + y) * n_[0];
                     fn(s[row + x0], s[row + x1 + 1]);
                 }
@@ -72,6 +77,7 @@ public:
 private:
     Vec<D> lo_{};
     Real cellSize_ = 0, invCell_ = 0;
+    int k_ = 1;
     int n_[D] = {};
     std::int64_t nCells_ = 0;
     std::vector<std::uint32_t> start_;   // nCells + 1 offsets into the sorted order

@@ -20,7 +20,7 @@ struct Scene {
     CellGrid<D> grid;
     std::vector<Real> p, c;
 
-    explicit Scene(int n) {
+    Scene(int n, int cellsPerRadius) {
         const double dp = 0.01;
         prm.rho0 = 1000;
         prm.gamma = 7;
@@ -50,7 +50,7 @@ struct Scene {
             lo[k] = -dp;
             hi[k] = (n + 1) * dp;
         }
-        grid.setup(lo, hi, 2.05 * prm.h);
+        grid.setup(lo, hi, 2.05 * prm.h, cellsPerRadius);
         std::vector<std::uint32_t> perm;
         grid.sort(P.x, perm);
         ParticleSet<D> S = P;
@@ -69,8 +69,9 @@ struct Scene {
 };
 
 template <int D>
-void run(benchmark::State& st, ViscosityType vt, DensityDiffusionType dt) {
-    static Scene<D> scene(D == 2 ? 200 : 34);  // 40,000 / 39,304 particles
+void run(benchmark::State& st, ViscosityType vt, DensityDiffusionType dt, int cellsPerRadius = 1) {
+    static Scene<D> scenes[2] = {Scene<D>(D == 2 ? 200 : 34, 1), Scene<D>(D == 2 ? 200 : 34, 2)};  // 40,000 / 39,304 particles
+    Scene<D>& scene = scenes[cellsPerRadius - 1];
     Schemes s;
     s.densityDiffusion = dt;
     ViscositySettings v;
@@ -83,7 +84,7 @@ void run(benchmark::State& st, ViscosityType vt, DensityDiffusionType dt) {
     }
     st.counters["particles/s"] =
         benchmark::Counter(double(scene.P.size()) * st.iterations(), benchmark::Counter::kIsRate);
-    st.SetLabel(model->name());
+    st.SetLabel(model->name() + ", " + std::to_string(cellsPerRadius) + " cell(s) per support");
 }
 
 } // namespace
@@ -100,5 +101,15 @@ SPH_BENCH(Forces3D_Artificial_NoDiffusion, 3, artificial, none);
 SPH_BENCH(Forces3D_Artificial_Molteni, 3, artificial, molteni);
 SPH_BENCH(Forces3D_Artificial_Fourtakas, 3, artificial, fourtakas);
 SPH_BENCH(Forces3D_Laminar_NoDiffusion, 3, laminar, none);
+
+// Cell size: cells of half the support (k = 2) against cells of one support (k = 1).
+static void Forces2D_Artificial_Molteni_HalfCells(benchmark::State& st) {
+    run<2>(st, ViscosityType::artificial, DensityDiffusionType::molteni, 2);
+}
+BENCHMARK(Forces2D_Artificial_Molteni_HalfCells)->Unit(benchmark::kMillisecond)->UseRealTime();
+static void Forces3D_Artificial_Molteni_HalfCells(benchmark::State& st) {
+    run<3>(st, ViscosityType::artificial, DensityDiffusionType::molteni, 2);
+}
+BENCHMARK(Forces3D_Artificial_Molteni_HalfCells)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

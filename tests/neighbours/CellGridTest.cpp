@@ -10,7 +10,7 @@
 using namespace sph;
 
 template <int D>
-void checkAgainstBruteForce(int n, double support, unsigned seed) {
+void checkAgainstBruteForce(int n, double support, unsigned seed, int cellsPerRadius = 1) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
     Vec<D> lo, hi;
@@ -22,7 +22,7 @@ void checkAgainstBruteForce(int n, double support, unsigned seed) {
     for (auto& p : x)
         for (int k = 0; k < D; ++k) p[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
     CellGrid<D> grid;
-    grid.setup(lo, hi, support);
+    grid.setup(lo, hi, support, cellsPerRadius);
     std::vector<std::uint32_t> perm;
     grid.sort(x, perm);
     std::vector<Vec<D>> xs(n);
@@ -54,6 +54,8 @@ void checkAgainstBruteForce(int n, double support, unsigned seed) {
 
 TEST(CellGrid, MatchesBruteForce2D) { checkAgainstBruteForce<2>(3000, 0.05, 1); }
 TEST(CellGrid, MatchesBruteForce3D) { checkAgainstBruteForce<3>(4000, 0.09, 2); }
+TEST(CellGrid, MatchesBruteForceHalfCells2D) { checkAgainstBruteForce<2>(3000, 0.05, 3, 2); }
+TEST(CellGrid, MatchesBruteForceHalfCells3D) { checkAgainstBruteForce<3>(4000, 0.09, 4, 2); }
 
 TEST(CellGrid, StableSortKeepsOrderWithinCell) {
     CellGrid<2> grid;
