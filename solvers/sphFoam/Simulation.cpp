@@ -262,11 +262,9 @@ private:
             }
             writeStateFile<D>(dir / "state.h5", P, info, extras);
         }
-        if (s_.control.writeVtk) {
-            writeParticlesVtp<D>(dir / "particles.vtp", P, solver_->pressure());
-            writePvd(s_.caseDir);
-        }
+        if (s_.control.writeVtk) writeParticlesVtp<D>(dir / "particles.vtp", P, solver_->pressure());
         purgeTimeFolders(s_.caseDir, s_.control.purgeWrite);
+        if (s_.control.writeVtk) writePvd(s_.caseDir);  // after the purge: list what remains
         ioSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 

@@ -55,6 +55,10 @@ add_test(NAME threads_identical_3D COMMAND ${S}/threads.sh ${W}/threads_3D ${T}/
   system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.01)
 set_tests_properties(threads_identical_2D threads_identical_3D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 
+# ---- purgeWrite keeps the newest folders (and 0), and the pvd follows
+add_test(NAME purgeWrite COMMAND ${S}/purge.sh ${W}/purgeWrite ${T}/damBreak/damBreak2D system/preProcessDict:dp=0.05)
+set_tests_properties(purgeWrite PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
 # ---- the stability guard stops a fixed deltaT far above the CFL limit (about 1e-4 s here)
 add_test(NAME guard_fixedDeltaT COMMAND ${S}/guard.sh ${W}/guard_fixedDeltaT ${T}/damBreak/damBreak2D
   system/preProcessDict:dp=0.05 system/controlDict:endTime=0.5 system/controlDict:deltaT=0.004)
