@@ -83,10 +83,12 @@ sph_case_check(physics_stillWater2D_inside physics_stillWater2D physics
 # ---- physics: dam break at the tutorial's dp 0.02 against Koshizuka & Oka (1996)
 sph_case_run(physics_damBreak2D physics ${T}/damBreak/damBreak2D system/controlDict:endTime=0.8
   system/controlDict:writeInterval=0.02)
-# Tolerance on the RMS front error: 0.1 H (0.2 m). Koshizuka & Oka's front lags an ideal
-# release (the gate takes a finite time to lift and the bed adds friction), which SPH with
-# an instantaneous release does not model; docs/validation.md shows the measured table.
+# The measured front lags an instantaneous release (the experiment's gate takes a finite,
+# undocumented time to clear the column), so the experiment is allowed a start lag
+# |tau| <= 0.1 s (0.22 sqrt(H/g)), fitted and reported. After the shift the RMS front error
+# must stay below 0.05 H = 0.1 m = 5 dp: the tip of a particle front is resolved to a few dp
+# and the tabulated points scatter by about 2 cm. Ritter's ideal front is never exceeded.
 sph_case_check(physics_damBreak2D_front physics_damBreak2D physics
-  $<TARGET_FILE:sphCheck> front ${W}/physics_damBreak2D ${T}/damBreak/damBreak2D/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.1)
+  $<TARGET_FILE:sphCheck> front ${W}/physics_damBreak2D ${T}/damBreak/damBreak2D/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.05 0.1)
 sph_case_check(physics_damBreak2D_inside physics_damBreak2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_damBreak2D 0 0 4 4)

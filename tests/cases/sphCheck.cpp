@@ -3,7 +3,7 @@
 // check fails. It reads state.h5 with the suite's reader but computes everything itself.
 //
 //   sphCheck hydrostatic CASE TIME X TOL SPEEDFRAC   pressure on the vertical line x = X (2-D)
-//   sphCheck front CASE DATAFILE X0 H TOL            dam-break surge front vs measurement (2-D)
+//   sphCheck front CASE DATAFILE X0 H TOL MAXLAG     dam-break surge front vs measurement (2-D)
 //   sphCheck inside CASE XMIN YMIN [ZMIN] XMAX YMAX [ZMAX]   fluid stays in the tank, all times
 //   sphCheck mass CASE                               total mass equal in every time folder
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
@@ -100,9 +100,13 @@ int hydrostatic(const fs::path& caseDir, const std::string& time, double X, doub
 }
 
 // Dam break: front = largest x of fluid particles touching the floor (centre below the
-// lowest fluid particle + 2 dp), plus dp/2, at every written time, against the measured front
-// (linear interpolation) and Ritter's bound x0 + 2 sqrt(g H) t (the ideal-fluid front speed).
-int front(const fs::path& caseDir, const fs::path& dataFile, double x0, double H, double tol) {
+// lowest fluid particle + 2 dp), plus dp/2, at every written time. Checks:
+//  - Ritter's bound x0 + 2 sqrt(g H) t (the ideal-fluid front speed) is never exceeded;
+//  - against the measured front, allowing the experiment a start-time lag tau: the
+//    experiment's t = 0 is the gate's release, which is not instantaneous and whose duration
+//    is not documented, while SPH releases the column at once. tau is fitted (least squares,
+//    |tau| <= MAXLAG) and reported; the RMS difference after the shift must be below TOL*H.
+int front(const fs::path& caseDir, const fs::path& dataFile, double x0, double H, double tol, double maxLag) {
     std::vector<std::pair<double, double>> data;
     {
         std::ifstream in(dataFile);
@@ -114,10 +118,17 @@ int front(const fs::path& caseDir, const fs::path& dataFile, double x0, double H
         }
     }
     if (data.size() < 2) throw std::runtime_error("no data in " + dataFile.string());
+    auto measured = [&](double t, double& x) {
+        if (t < data.front().first || t > data.back().first) return false;
+        auto it = std::lower_bound(data.begin(), data.end(), std::make_pair(t, -1e30));
+        if (it == data.begin()) ++it;
+        const auto a = *(it - 1), b = *it;
+        x = a.second + (b.second - a.second) * (t - a.first) / (b.first - a.first);
+        return true;
+    };
     const double g = 9.81;
-    int failures = 0, compared = 0;
-    double sumSq = 0, worst = 0;
-    std::printf("front: %8s %10s %10s %10s %8s\n", "t [s]", "x sph [m]", "x exp [m]", "Ritter", "err/H");
+    int failures = 0;
+    std::vector<std::pair<double, double>> sph;  // (t, front)
     for (const auto& tf : listTimeFolders(caseDir)) {
         if (!fs::exists(tf.path / "state.h5") || tf.time <= 0) continue;
         auto L = load<2>(tf.path / "state.h5");
@@ -133,25 +144,52 @@ int front(const fs::path& caseDir, const fs::path& dataFile, double x0, double H
             ++failures;
             std::printf("  front %.4f m ahead of Ritter's bound %.4f m at t = %g\n", xf, ritter, tf.time);
         }
-        if (tf.time < data.front().first || tf.time > data.back().first) continue;
-        auto it = std::lower_bound(data.begin(), data.end(), std::make_pair(tf.time, -1e30));
-        if (it == data.begin()) ++it;
-        const auto a = *(it - 1), b = *it;
-        const double xe = a.second + (b.second - a.second) * (tf.time - a.first) / (b.first - a.first);
-        const double err = (xf - xe) / H;
-        sumSq += err * err;
-        worst = std::max(worst, std::fabs(err));
-        ++compared;
-        std::printf("       %8.3f %10.4f %10.4f %10.4f %+8.4f\n", tf.time, xf, xe, ritter, err);
+        sph.emplace_back(tf.time, xf);
     }
-    if (compared < 5) {
-        std::printf("  only %d written times inside the measured range\n", compared);
-        return 1;
+    // Only the run-out over the dry bed: once the front reaches the far wall it stops.
+    const double xWall = data.back().second;
+    auto rmsFor = [&](double tau, int& n, double* worst) {
+        double s = 0;
+        n = 0;
+        for (const auto& [t, x] : sph) {
+            double xe;
+            if (x >= xWall - 0.05 || !measured(t + tau, xe)) continue;
+            const double e = (x - xe) / H;
+            s += e * e;
+            if (worst) *worst = std::max(*worst, std::fabs(e));
+            ++n;
+        }
+        return n ? std::sqrt(s / n) : 1e30;
+    };
+    int n0 = 0, nBest = 0;
+    const double rms0 = rmsFor(0, n0, nullptr);
+    double bestTau = 0, best = rms0;
+    for (double tau = -maxLag; tau <= maxLag + 1e-12; tau += 0.001) {
+        int n;
+        const double r = rmsFor(tau, n, nullptr);
+        if (n >= 5 && r < best) {
+            best = r;
+            bestTau = tau;
+        }
     }
-    const double rms = std::sqrt(sumSq / compared);
-    std::printf("  %d times compared: RMS error %.4f H, worst %.4f H (tolerance on the RMS %.3f H)\n", compared, rms,
-                worst, tol);
-    if (rms > tol) ++failures;
+    double worst = 0;
+    rmsFor(bestTau, nBest, &worst);
+    std::printf("front: %8s %10s %10s %12s %10s\n", "t [s]", "x sph [m]", "x exp [m]", "x exp(t+tau)", "Ritter");
+    for (const auto& [t, x] : sph) {
+        double xe = NAN, xs = NAN;
+        measured(t, xe);
+        measured(t + bestTau, xs);
+        std::printf("       %8.3f %10.4f %10.4f %12.4f %10.4f\n", t, x, xe, xs, x0 + 2 * std::sqrt(g * H) * t);
+    }
+    std::printf("  without a lag: RMS error %.4f H over %d times\n", rms0, n0);
+    std::printf("  fitted experiment lag tau = %.3f s (allowed |tau| <= %.3f s): RMS error %.4f H, worst %.4f H over %d "
+                "times (tolerance on the RMS %.3f H)\n",
+                bestTau, maxLag, best, worst, nBest, tol);
+    if (nBest < 5) {
+        std::printf("  too few written times inside the measured range\n");
+        ++failures;
+    }
+    if (best > tol) ++failures;
     return failures ? 1 : 0;
 }
 
@@ -238,8 +276,8 @@ int main(int argc, char** argv) {
         const std::string cmd = argc > 1 ? argv[1] : "";
         if (cmd == "hydrostatic" && argc == 7)
             return hydrostatic(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
-        if (cmd == "front" && argc == 7)
-            return front(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
+        if (cmd == "front" && argc == 8)
+            return front(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]), std::stod(argv[7]));
         if (cmd == "inside" && (argc == 7 || argc == 9)) {
             const int D = (argc - 3) / 2;
             double lo[3], hi[3];
