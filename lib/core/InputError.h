@@ -19,10 +19,19 @@ public:
 
     static std::string format(const std::string& file, int line, const std::string& key,
                               const std::string& expected) {
+        // Appended piece by piece: "literal" + std::string&& trips a GCC 12 -Wrestrict false positive.
         std::string s = file;
-        if (line > 0) s += ":" + std::to_string(line);
-        if (!key.empty()) s += ": key '" + key + "'";
-        s += ": " + expected;
+        if (line > 0) {
+            s += ':';
+            s += std::to_string(line);
+        }
+        if (!key.empty()) {
+            s += ": key '";
+            s += key;
+            s += '\'';
+        }
+        s += ": ";
+        s += expected;
         return s;
     }
 

@@ -77,58 +77,47 @@ void FluidSolver<D>::excludeOutside() {
     }
 }
 
+// Gathers a[perm[k]] into scratch inside an enclosing parallel region, then swaps, so one
+// scratch array per element type serves every field (memory: docs/performance.md).
+template <class T>
+static void gatherInRegion(std::vector<T>& a, std::vector<T>& scratch, const std::vector<std::uint32_t>& perm) {
+    const std::size_t n = perm.size();
+#pragma omp single
+    scratch.resize(n);
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) scratch[k] = a[perm[k]];
+#pragma omp single
+    a.swap(scratch);
+}
+
 template <int D>
 void FluidSolver<D>::sortByCell() {
     grid_.sort(P_.x, perm_);
-    const std::size_t n = P_.size();
     const bool verlet = !vPrev_.empty();
-    const bool midStep = xStart_.size() == n;   // a re-sort in the middle of a step
-    ParticleSet<D>& S = sorted_;
-    S.resize(n);
-    if (verlet) {
-        vPrevSorted_.resize(n);
-        rhoPrevSorted_.resize(n);
-    }
-    if (midStep) {
-        xStartSorted_.resize(n);
-        vStartSorted_.resize(n);
-        rhoStartSorted_.resize(n);
-    }
+    const bool midStep = xStart_.size() == P_.size();   // a re-sort in the middle of a step
     Real vmax2 = 0;
-    // One pass gathers every array into the cell order (one parallel region per sort).
-#pragma omp parallel for schedule(static) reduction(max : vmax2)
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::uint32_t o = perm_[k];
-        S.x[k] = P_.x[o];
-        S.v[k] = P_.v[o];
-        S.rho[k] = P_.rho[o];
-        S.mass[k] = P_.mass[o];
-        S.h[k] = P_.h[o];
-        S.type[k] = P_.type[o];
-        S.id[k] = P_.id[o];
-        S.level[k] = P_.level[o];
+    for (const auto& v : P_.v) vmax2 = std::max(vmax2, norm2(v));
+    maxSpeedAtSort_ = std::sqrt(vmax2);
+#pragma omp parallel
+    {
+        gatherInRegion(P_.x, scratchVec_, perm_);
+        gatherInRegion(P_.v, scratchVec_, perm_);
+        gatherInRegion(P_.rho, scratchReal_, perm_);
+        gatherInRegion(P_.mass, scratchReal_, perm_);
+        gatherInRegion(P_.h, scratchReal_, perm_);
+        gatherInRegion(P_.type, scratchType_, perm_);
+        gatherInRegion(P_.id, scratchId_, perm_);
+        gatherInRegion(P_.level, scratchLevel_, perm_);
         if (verlet) {
-            vPrevSorted_[k] = vPrev_[o];
-            rhoPrevSorted_[k] = rhoPrev_[o];
+            gatherInRegion(vPrev_, scratchVec_, perm_);
+            gatherInRegion(rhoPrev_, scratchReal_, perm_);
         }
         if (midStep) {
-            xStartSorted_[k] = xStart_[o];
-            vStartSorted_[k] = vStart_[o];
-            rhoStartSorted_[k] = rhoStart_[o];
+            gatherInRegion(xStart_, scratchVec_, perm_);
+            gatherInRegion(vStart_, scratchVec_, perm_);
+            gatherInRegion(rhoStart_, scratchReal_, perm_);
         }
-        vmax2 = std::max(vmax2, norm2(P_.v[o]));
     }
-    std::swap(P_, S);
-    if (verlet) {
-        vPrev_.swap(vPrevSorted_);
-        rhoPrev_.swap(rhoPrevSorted_);
-    }
-    if (midStep) {
-        xStart_.swap(xStartSorted_);
-        vStart_.swap(vStartSorted_);
-        rhoStart_.swap(rhoStartSorted_);
-    }
-    maxSpeedAtSort_ = std::sqrt(vmax2);
 }
 
 template <int D>

@@ -104,10 +104,12 @@ private:
     std::vector<std::int64_t> excluded_;
     std::size_t lastExcluded_ = 0;
     std::vector<std::uint32_t> perm_;
-    // Gather targets of the cell sort, kept between steps so sorting allocates nothing.
-    ParticleSet<D> sorted_;
-    std::vector<Vec<D>> vPrevSorted_, xStartSorted_, vStartSorted_;
-    std::vector<Real> rhoPrevSorted_, rhoStartSorted_;
+    // Gather targets of the cell sort (one per element type), kept so sorting allocates nothing.
+    std::vector<Vec<D>> scratchVec_;
+    std::vector<Real> scratchReal_;
+    std::vector<std::uint8_t> scratchType_;
+    std::vector<std::int64_t> scratchId_;
+    std::vector<std::int8_t> scratchLevel_;
     StepTimings t_;
 };
 

@@ -45,58 +45,62 @@ double attr(const StateInfo& info, const char* name) {
     return it->second;
 }
 
-double wendland2D(double r, double h) {
-    const double q = r / h;
-    if (q >= 2) return 0;
-    const double t = 1 - 0.5 * q;
-    return 7.0 / (4 * std::numbers::pi * h * h) * t * t * t * t * (2 * q + 1);
-}
-
-// Still water: Shepard-interpolated pressure (Tait, from each fluid particle's density) at
-// points of the vertical line x = X, from the floor to 2h below the free surface, against
-// rho0 g (H - z) with H the measured free surface (highest fluid particle + dp/2).
+// Still water: the pressure of the fluid particles in a column |x - X| <= dp, averaged per
+// particle row (rows dp apart), against rho0 g (H - z), from the floor up to the first kernel
+// layer under the surface (z < H - 2h). H is the level the water's volume gives,
+// floor + sum_i m_i / rho_i / width (the compressed column is a little lower than the lattice
+// it was built on); per-particle pressures avoid the kernel truncation an interpolation
+// suffers next to the floor. The case's gravity is -9.81 along y.
 int hydrostatic(const fs::path& caseDir, const std::string& time, double X, double tol, double speedFrac) {
     auto L = load<2>(caseDir / time / "state.h5");
     const auto& P = L.P;
     const double rho0 = attr(L.info, "rho0"), B = attr(L.info, "B"), gamma = attr(L.info, "gamma");
     const double dp = attr(L.info, "dp"), h = attr(L.info, "h");
     const double g = 9.81;
-    double H = -1e30, floor = 1e30, vmax = 0;
+    double top = -1e30, floor = 1e30, xmin = 1e30, xmax = -1e30, vmax = 0, volume = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
         if (P.type[i] != 0) continue;
-        H = std::max(H, P.x[i][1] + 0.5 * dp);
+        top = std::max(top, P.x[i][1] + 0.5 * dp);
         floor = std::min(floor, P.x[i][1] - 0.5 * dp);
+        xmin = std::min(xmin, P.x[i][0] - 0.5 * dp);
+        xmax = std::max(xmax, P.x[i][0] + 0.5 * dp);
         vmax = std::max(vmax, norm(P.v[i]));
+        volume += P.mass[i] / P.rho[i];
     }
-    const double depth = H - floor;
-    int failures = 0;
+    const double H = floor + volume / (xmax - xmin);
+    const int rows = int((top - floor) / dp) + 1;
+    std::vector<double> sumP(rows, 0), sumZ(rows, 0);
+    std::vector<int> count(rows, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0 || std::fabs(P.x[i][0] - X) > dp) continue;
+        const int k = std::clamp(int((P.x[i][1] - floor) / dp), 0, rows - 1);
+        sumP[k] += B * (std::pow(P.rho[i] / rho0, gamma) - 1);
+        sumZ[k] += P.x[i][1];
+        ++count[k];
+    }
+    int failures = 0, checked = 0;
     double worst = 0;
-    std::printf("hydrostatic: t = %s, step %lld, surface H = %.4f m, floor %.4f m, line x = %.3f m\n", time.c_str(),
-                (long long)L.info.step, H, floor, X);
-    std::printf("  %8s %12s %12s %8s\n", "z [m]", "p [Pa]", "rho g(H-z)", "error");
-    for (double z = floor + 0.5 * dp; z < H - 2 * h; z += 2 * dp) {
-        double sw = 0, sp = 0;
-        for (std::size_t i = 0; i < P.size(); ++i) {
-            if (P.type[i] != 0) continue;
-            const double dx = P.x[i][0] - X, dz = P.x[i][1] - z;
-            const double w = wendland2D(std::sqrt(dx * dx + dz * dz), h);
-            if (w == 0) continue;
-            const double V = P.mass[i] / P.rho[i];
-            sw += w * V;
-            sp += w * V * B * (std::pow(P.rho[i] / rho0, gamma) - 1);
-        }
-        const double p = sp / sw, ref = rho0 * g * (H - z);
-        const double err = std::fabs(p - ref) / ref;
+    std::printf("hydrostatic: t = %s, step %lld, level from the volume H = %.4f m (highest particle top %.4f m), floor "
+                "%.4f m, column x = %.3f +- %.3f m\n",
+                time.c_str(), (long long)L.info.step, H, top, floor, X, dp);
+    std::printf("  %8s %4s %12s %12s %8s\n", "z [m]", "n", "p [Pa]", "rho g(H-z)", "error");
+    for (int k = 0; k < rows; ++k) {
+        if (!count[k]) continue;
+        const double z = sumZ[k] / count[k], p = sumP[k] / count[k];
+        if (z >= H - 2 * h) continue;
+        const double ref = rho0 * g * (H - z), err = std::fabs(p - ref) / ref;
         worst = std::max(worst, err);
+        ++checked;
         if (err > tol) ++failures;
-        std::printf("  %8.4f %12.1f %12.1f %7.2f%%%s\n", z, p, ref, 100 * err, err > tol ? "  <-- over tolerance" : "");
+        std::printf("  %8.4f %4d %12.1f %12.1f %7.2f%%%s\n", z, count[k], p, ref, 100 * err,
+                    err > tol ? "  <-- over tolerance" : "");
     }
-    const double vRef = std::sqrt(g * depth);
-    std::printf("  worst pressure error %.2f %% (tolerance %.1f %%); largest fluid speed %.4g m/s = %.3f %% of "
+    const double vRef = std::sqrt(g * (H - floor));
+    std::printf("  %d rows: worst pressure error %.2f %% (tolerance %.1f %%); largest fluid speed %.4g m/s = %.3f %% of "
                 "sqrt(g H) (limit %.1f %%)\n",
-                100 * worst, 100 * tol, vmax, 100 * vmax / vRef, 100 * speedFrac);
+                checked, 100 * worst, 100 * tol, vmax, 100 * vmax / vRef, 100 * speedFrac);
     if (vmax > speedFrac * vRef) ++failures;
-    return failures ? 1 : 0;
+    return failures || checked < 5 ? 1 : 0;
 }
 
 // Dam break: front = largest x of fluid particles touching the floor (centre below the
