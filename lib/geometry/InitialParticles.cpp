@@ -311,12 +311,16 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     }
 
     // ---------------------------------------------------------------- particles
-    const Real mass = r.rho0 * std::pow(dp, D);
+    // Mass = initial density x lattice volume, so that m/rho is the volume each particle
+    // occupies and the discrete pressure gradient balances gravity from the first step.
+    // (DualSPHysics gives every particle rho0 dp^D; in the 5 s still-water test that start
+    // leaves 1.8 times the spurious speed and a 7 % pressure deficit: docs/validation.md.)
+    const Real latticeVolume = std::pow(dp, D);
     r.particles.reserve(n);
     r.p.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Real rho = gmag > 0 ? hydrostaticDensity(r.rho0, r.B, r.gamma, gmag, depth[i]) : r.rho0;
-        r.particles.push_back(x[i], Vec<D>::zero(), rho, mass, r.h,
+        r.particles.push_back(x[i], Vec<D>::zero(), rho, rho * latticeVolume, r.h,
                               i < r.nWall ? ParticleType::wall : ParticleType::fluid,
                               std::int64_t(i), 0);
         r.p.push_back(taitPressure(rho, r.rho0, r.B, r.gamma));

@@ -8,7 +8,7 @@
 // - walls nLayers = ceil(supportRadiusOverH(kernel) * hOverDp) particles thick;
 // - walls win over fluid; a later fluid entry never fills a point filled before;
 // - particles ordered walls first, then fluid (entries in dictionary order), ids 0..n-1;
-// - mass = rho0 dp^D, h = hOverDp dp, v = 0, level 0;
+// - mass = rho dp^D (initial density x lattice volume), h = hOverDp dp, v = 0, level 0;
 // - rho = rho0 (1 + rho0 g depth / B)^(1/gamma), B = c0^2 rho0 / gamma, so that the Tait
 //   pressure B((rho/rho0)^gamma - 1) equals rho0 g depth;
 // - c0: auto = coefSound sqrt(g Hfluid).

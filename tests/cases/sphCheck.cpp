@@ -45,7 +45,7 @@ double attr(const StateInfo& info, const char* name) {
     return it->second;
 }
 
-// Still water: the pressure of the fluid particles in a column |x - X| <= dp, averaged per
+// Still water: the pressure of the fluid particles in a column |x - X| <= 2 dp, averaged per
 // particle row (rows dp apart), against rho0 g (H - z), from the floor up to the first kernel
 // layer under the surface (z < H - 2h). H is the level the water's volume gives,
 // floor + sum_i m_i / rho_i / width (the compressed column is a little lower than the lattice
@@ -72,7 +72,7 @@ int hydrostatic(const fs::path& caseDir, const std::string& time, double X, doub
     std::vector<double> sumP(rows, 0), sumZ(rows, 0);
     std::vector<int> count(rows, 0);
     for (std::size_t i = 0; i < P.size(); ++i) {
-        if (P.type[i] != 0 || std::fabs(P.x[i][0] - X) > dp) continue;
+        if (P.type[i] != 0 || std::fabs(P.x[i][0] - X) > 2 * dp) continue;
         const int k = std::clamp(int((P.x[i][1] - floor) / dp), 0, rows - 1);
         sumP[k] += B * (std::pow(P.rho[i] / rho0, gamma) - 1);
         sumZ[k] += P.x[i][1];
@@ -82,7 +82,7 @@ int hydrostatic(const fs::path& caseDir, const std::string& time, double X, doub
     double worst = 0;
     std::printf("hydrostatic: t = %s, step %lld, level from the volume H = %.4f m (highest particle top %.4f m), floor "
                 "%.4f m, column x = %.3f +- %.3f m\n",
-                time.c_str(), (long long)L.info.step, H, top, floor, X, dp);
+                time.c_str(), (long long)L.info.step, H, top, floor, X, 2 * dp);
     std::printf("  %8s %4s %12s %12s %8s\n", "z [m]", "n", "p [Pa]", "rho g(H-z)", "error");
     for (int k = 0; k < rows; ++k) {
         if (!count[k]) continue;

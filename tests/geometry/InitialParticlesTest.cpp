@@ -357,7 +357,7 @@ TEST(Hydrostatic, densityProfileAndAutoC0) {
         const double rho = rho0 * std::pow(1 + rho0 * g * depth / r.B, 1 / gamma);
         EXPECT_NEAR(P.rho[i], rho, 1e-9 * rho) << "particle " << i << " at " << x << " " << y;
         EXPECT_NEAR(r.p[i], rho0 * g * depth, 1e-6 * (1 + rho0 * g * depth));
-        EXPECT_DOUBLE_EQ(P.mass[i], rho0 * 0.05 * 0.05);
+        EXPECT_DOUBLE_EQ(P.mass[i], P.rho[i] * 0.05 * 0.05);  // m / rho = lattice volume
         EXPECT_DOUBLE_EQ(P.h[i], 1.3 * 0.05);
         EXPECT_EQ(P.id[i], std::int64_t(i));
         EXPECT_EQ(P.level[i], 0);
