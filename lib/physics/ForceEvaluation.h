@@ -37,6 +37,9 @@ struct ForceInput {
     const PhysicsParameters<D>& prm;
 };
 
+// Neighbours are processed in batches of this many (any number of neighbours works).
+inline constexpr int kBatch = 128;
+
 template <int D, class Kernel, class Viscosity, class Diffusion>
 void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
                     const Diffusion& diffusion, ForceResult<D>& out) {
@@ -71,13 +74,19 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
         Real drho = 0;
         Real muI = 0;
 
-        in.grid.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t e) {
-            for (std::uint32_t j = b; j < e; ++j) {
-                const Vec<D> xij = xi - x[j];
-                const Real r2 = norm2(xij);
-                if (r2 >= support2 || r2 <= Real(1e-18) * support2) continue;  // outside, or i itself
+        // Two passes per particle: a branch-free scan of the candidate ranges compacts the
+        // neighbours inside the support into a small batch (no unpredictable branch per
+        // candidate), then the interactions run over the batch, in the same order.
+        std::uint32_t batch[kBatch];
+        Real batchR2[kBatch];
+        int nb = 0;
+        auto interact = [&]() {
+            for (int q = 0; q < nb; ++q) {
+                const std::uint32_t j = batch[q];
+                const Real r2 = batchR2[q];
                 const bool jFluid = type[j] == fluid;
                 if (!iFluid && !jFluid) continue;  // wall-wall pairs carry nothing in DBC
+                const Vec<D> xij = xi - x[j];
                 const Real r = std::sqrt(r2);
                 const Real F = kernel.F(r);
                 const Vec<D> vij = vi - v[j];
@@ -93,7 +102,19 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
                 const Real mu = std::fabs(h * vDotX * c.invR2Eta2);
                 muI = std::max(muI, mu);
             }
+            nb = 0;
+        };
+        const Real selfR2 = Real(1e-18) * support2;  // i itself (and exactly coincident particles)
+        in.grid.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t j = b; j < e; ++j) {
+                const Real r2 = norm2(xi - x[j]);
+                batch[nb] = j;
+                batchR2[nb] = r2;
+                nb += (r2 < support2) & (r2 > selfR2);
+                if (nb == kBatch) interact();
+            }
         });
+        interact();
 
         if (iFluid) {
             acc += g;

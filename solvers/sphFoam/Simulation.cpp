@@ -7,6 +7,7 @@
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 #include "io/VtpWriter.h"
+#include "functions/FunctionObjectList.h"
 
 #include <algorithm>
 #include <chrono>
@@ -141,6 +142,7 @@ public:
             solver_->setExcludedIds(std::move(ids));
         }
         startDir_ = startDir;
+        functions_ = std::make_unique<FunctionObjectList<D>>(s.control.functions, makeFunctionContext(s, info_));
     }
 
     int run() {
@@ -160,6 +162,7 @@ public:
 #endif
             << "\nStarting time loop\n\n" << std::flush;
         const double initialMass = solver_->mass();
+        functions_->execute(time_, solver_->particles());
 
         WriteClock wc{c.writeControl, c.startTime, c.writeInterval};
         double nextWrite = wc.nextWriteTime(time_);
@@ -195,6 +198,7 @@ public:
                 nextWrite = wc.nextWriteTime(time_);
             }
             if (time_ >= tEnd - tol) write = true;
+            functions_->execute(time_, solver_->particles());
 
             if (write) {
                 writeTime(lastDt);
@@ -217,6 +221,7 @@ public:
                     << time_ << " (total " << solver_->excludedIds().size() << ")\n";
         }
 
+        functions_->end();
         const double finalMass = solver_->mass();
         out << "Mass: initial " << std::setprecision(12) << initialMass << " kg, final " << finalMass
             << " kg (change from excluded particles only)\n"
@@ -287,6 +292,7 @@ private:
     const CaseSettings& s_;
     StateInfo info_;
     std::unique_ptr<FluidSolver<D>> solver_;
+    std::unique_ptr<FunctionObjectList<D>> functions_;
     fs::path startDir_;
     double time_ = 0;
     std::int64_t step_ = 0;

@@ -69,17 +69,19 @@ struct Scene {
 };
 
 template <int D>
-void run(benchmark::State& st, ViscosityType vt, DensityDiffusionType dt, int cellsPerRadius = 1) {
+void run(benchmark::State& st, ViscosityType vt, DensityDiffusionType dt, int cellsPerRadius = 1, double delta = 0.1) {
     static Scene<D> scenes[2] = {Scene<D>(D == 2 ? 200 : 34, 1), Scene<D>(D == 2 ? 200 : 34, 2)};  // 40,000 / 39,304 particles
     Scene<D>& scene = scenes[cellsPerRadius - 1];
     Schemes s;
     s.densityDiffusion = dt;
     ViscositySettings v;
     v.type = vt;
-    auto model = makeForceModel<D>(s, v, scene.prm);
+    PhysicsParameters<D> prm = scene.prm;
+    prm.delta = delta;
+    auto model = makeForceModel<D>(s, v, prm);
     ForceResult<D> out;
     for (auto _ : st) {
-        model->evaluate(ForceInput<D>{scene.P, scene.p, scene.c, scene.grid, scene.prm}, out);
+        model->evaluate(ForceInput<D>{scene.P, scene.p, scene.c, scene.grid, prm}, out);
         benchmark::DoNotOptimize(out.acc.data());
     }
     st.counters["particles/s"] =
@@ -101,6 +103,13 @@ SPH_BENCH(Forces3D_Artificial_NoDiffusion, 3, artificial, none);
 SPH_BENCH(Forces3D_Artificial_Molteni, 3, artificial, molteni);
 SPH_BENCH(Forces3D_Artificial_Fourtakas, 3, artificial, fourtakas);
 SPH_BENCH(Forces3D_Laminar_NoDiffusion, 3, laminar, none);
+
+// What "off" would cost if it were a run-time setting: the Molteni term evaluated with
+// delta = 0 (computed, multiplied by zero) against NoDensityDiffusion (compiled out).
+static void Forces2D_Artificial_MolteniDeltaZero(benchmark::State& st) {
+    run<2>(st, ViscosityType::artificial, DensityDiffusionType::molteni, 1, 0.0);
+}
+BENCHMARK(Forces2D_Artificial_MolteniDeltaZero)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Cell size: cells of half the support (k = 2) against cells of one support (k = 1).
 static void Forces2D_Artificial_Molteni_HalfCells(benchmark::State& st) {

@@ -1,0 +1,38 @@
+#pragma once
+// What every function object needs to know about the case besides the particles: where to
+// write, the kernel, the equation of state, gravity, the particle spacing and the domain.
+// One context serves the runtime (sphFoam) and the offline (sphPostProcess) paths, so both
+// compute the same numbers from the same particles.
+
+#include "core/Settings.h"
+
+#include <filesystem>
+#include <string>
+
+namespace sph {
+
+struct CaseSettings;
+struct StateInfo;
+
+struct FunctionContext {
+    std::filesystem::path caseDir;
+    std::filesystem::path dictFile;     // the file that defined the functions (for messages)
+    int dimension = 0;
+    KernelType kernel = KernelType::wendlandC2;
+    double hOverDp = 1.3;
+    // Tait equation of state p = B ((rho/rho0)^gamma - 1).
+    double rho0 = 1000, B = 0, gamma = 7;
+    Vector3 gravity{0, 0, 0};
+    double dp = 0;                      // base particle spacing (state scalar `dp`)
+    bool hasDomain = false;             // state scalars domainMin*/domainMax*
+    Vector3 domainMin{0, 0, 0}, domainMax{0, 0, 0};
+    double startTime = 0;               // the time the run (or the post-processing) starts from
+};
+
+// rho0, B, gamma, dp and the domain from the state file's scalars (as sphPreProcess wrote
+// them and sphFoam carries them on); where a scalar is missing, from physicalProperties and
+// sphSchemes (B = c0^2 rho0 / gamma with c0 given or coefSound sqrt(|g| Hfluid)). Throws
+// RunError if B or dp cannot be found. dictFile defaults to <case>/system/controlDict.
+FunctionContext makeFunctionContext(const CaseSettings& settings, const StateInfo& start);
+
+} // namespace sph
