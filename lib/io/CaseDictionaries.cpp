@@ -174,14 +174,14 @@ ControlSettings readControlDict(const fs::path& file, int dimension) {
         g->finish();
     }
 
-    YamlDict fns = entries(d, "functions", false, "function name -> {type: probes|waterHeight|forces, ...}");
+    YamlDict fns = entries(d, "functions", false, "function name -> {type: probes|waterHeight|surgeFront|forces, ...}");
     for (const auto& name : fns.keys()) {
         checkEntryName(fns, name);
         YamlDict f = fns.subDict(name);
         FunctionObjectSpec s;
         s.name = name;
         s.line = fns.lineOf(name);
-        static const std::vector<std::string> types = {"probes", "waterHeight", "forces"};
+        static const std::vector<std::string> types = {"probes", "waterHeight", "surgeFront", "forces"};
         s.type = types[f.choiceIndex("type", types, std::nullopt)];
         if (s.type == "probes") {
             f.onlyKeys({"type", "fields", "probeLocations", "sampleInterval"});
@@ -190,6 +190,8 @@ ControlSettings readControlDict(const fs::path& file, int dimension) {
         } else if (s.type == "waterHeight") {
             f.onlyKeys({"type", "locations", "sampleInterval"});
             s.locations = f.requireVectorList("locations", dimension);
+        } else if (s.type == "surgeFront") {
+            f.onlyKeys({"type", "sampleInterval"});
         } else {
             f.onlyKeys({"type", "patches", "CofR", "sampleInterval"});
             s.patches = f.requireStringList("patches");
@@ -528,6 +530,8 @@ std::string describe(const CaseSettings& cs) {
                     s += ", fields: " + list(f.fields) + ", probeLocations: " + vectors(f.locations, dim);
                 else if (f.type == "waterHeight")
                     s += ", locations: " + vectors(f.locations, dim);
+                else if (f.type == "surgeFront")
+                    ;
                 else
                     s += ", patches: " + list(f.patches) + ", CofR: " + formatVector(f.CofR, dim);
                 s += ", sampleInterval: " + formatNumber(f.sampleInterval) + "}";

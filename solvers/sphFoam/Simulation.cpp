@@ -100,6 +100,12 @@ public:
             throw InputError((s.caseDir / "constant" / "physicalProperties").string(), 0, "equationOfState.c0",
                              "c0: auto needs gravity and a water depth; give c0 explicitly");
         prm.B = prm.c0 * prm.c0 * prm.rho0 / prm.gamma;
+        // What this run uses (c0 may differ from sphPreProcess' if physicalProperties changed):
+        // written time folders and the function objects see the solver's values.
+        info_.scalars["c0"] = prm.c0;
+        info_.scalars["B"] = prm.B;
+        info_.scalars["rho0"] = prm.rho0;
+        info_.scalars["gamma"] = prm.gamma;
         prm.gravity = toVec<D>(s.physics.gravity);
         const double dp = scalar(info_, "dp", file);
         prm.h = s.schemes.hOverDp * dp;
