@@ -27,10 +27,10 @@ FluidSolver<D>::FluidSolver(ParticleSet<D> particles, const PhysicsParameters<D>
     if (!model_) throw std::logic_error("FluidSolver: no force model for these schemes");
     // The cells are a little wider than the kernel support so that the corrector of the
     // symplectic scheme, evaluated after a half-step move, can reuse the step's one sort.
-    // In 3-D, cells of half the search radius cut the candidate pairs by 42 % and the pair
-    // loop's time by about 20 % (tests/benchmarks, docs/performance.md); in 2-D they gain nothing.
+    // Cells of half the search radius cut the candidate pairs by 30 % (2-D) and 42 % (3-D),
+    // and the pair loop's time by about 10 % and 20 % (benchForceTerms, docs/performance.md).
     skin_ = Real(0.05) * prm_.h;
-    grid_.setup(domain_.lo, domain_.hi, model_->support() + skin_, D == 3 ? 2 : 1);
+    grid_.setup(domain_.lo, domain_.hi, model_->support() + skin_, 2);
 }
 
 template <int D>
