@@ -85,7 +85,6 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
                 const std::uint32_t j = batch[q];
                 const Real r2 = batchR2[q];
                 const bool jFluid = type[j] == fluid;
-                if (!iFluid && !jFluid) continue;  // wall-wall pairs carry nothing in DBC
                 const Vec<D> xij = xi - x[j];
                 const Real r = std::sqrt(r2);
                 const Real F = kernel.F(r);
@@ -110,7 +109,8 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
                 const Real r2 = norm2(xi - x[j]);
                 batch[nb] = j;
                 batchR2[nb] = r2;
-                nb += (r2 < support2) & (r2 > selfR2);
+                // wall-wall pairs carry nothing in DBC: a wall particle keeps fluid neighbours only
+                nb += (r2 < support2) & (r2 > selfR2) & (iFluid | (type[j] == fluid));
                 if (nb == kBatch) interact();
             }
         });
