@@ -98,25 +98,33 @@ void FluidSolver<D>::sortByCell() {
     Real vmax2 = 0;
     for (const auto& v : P_.v) vmax2 = std::max(vmax2, norm2(v));
     maxSpeedAtSort_ = std::sqrt(vmax2);
+    // Between steps the start-of-step arrays are free: they serve as the gather scratch, so
+    // only a re-sort in the middle of a step needs scratch of its own.
+    std::vector<Vec<D>>& sv = midStep ? scratchVec_ : xStart_;
+    std::vector<Real>& sr = midStep ? scratchReal_ : rhoStart_;
 #pragma omp parallel
     {
-        gatherInRegion(P_.x, scratchVec_, perm_);
-        gatherInRegion(P_.v, scratchVec_, perm_);
-        gatherInRegion(P_.rho, scratchReal_, perm_);
-        gatherInRegion(P_.mass, scratchReal_, perm_);
-        gatherInRegion(P_.h, scratchReal_, perm_);
+        gatherInRegion(P_.x, sv, perm_);
+        gatherInRegion(P_.v, sv, perm_);
+        gatherInRegion(P_.rho, sr, perm_);
+        gatherInRegion(P_.mass, sr, perm_);
+        gatherInRegion(P_.h, sr, perm_);
         gatherInRegion(P_.type, scratchType_, perm_);
         gatherInRegion(P_.id, scratchId_, perm_);
         gatherInRegion(P_.level, scratchLevel_, perm_);
         if (verlet) {
-            gatherInRegion(vPrev_, scratchVec_, perm_);
-            gatherInRegion(rhoPrev_, scratchReal_, perm_);
+            gatherInRegion(vPrev_, sv, perm_);
+            gatherInRegion(rhoPrev_, sr, perm_);
         }
         if (midStep) {
             gatherInRegion(xStart_, scratchVec_, perm_);
             gatherInRegion(vStart_, scratchVec_, perm_);
             gatherInRegion(rhoStart_, scratchReal_, perm_);
         }
+    }
+    if (!midStep) {
+        xStart_.clear();   // scratch contents only; no step in progress
+        rhoStart_.clear();
     }
 }
 
