@@ -92,3 +92,11 @@ sph_case_check(physics_damBreak2D_front physics_damBreak2D physics
   $<TARGET_FILE:sphCheck> front ${W}/physics_damBreak2D ${T}/damBreak/damBreak2D/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.05 0.1)
 sph_case_check(physics_damBreak2D_inside physics_damBreak2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_damBreak2D 0 0 4 4)
+
+# ---- long: the dam break at dp 0.01 (20,000 fluid particles), same checks and tolerances
+sph_case_run(long_damBreak2D_dp001 long ${T}/damBreak/damBreak2D system/preProcessDict:dp=0.01
+  system/controlDict:endTime=0.8 system/controlDict:writeInterval=0.02)
+sph_case_check(long_damBreak2D_dp001_front long_damBreak2D_dp001 long
+  $<TARGET_FILE:sphCheck> front ${W}/long_damBreak2D_dp001 ${T}/damBreak/damBreak2D/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.05 0.1)
+sph_case_check(long_damBreak2D_dp001_inside long_damBreak2D_dp001 long
+  $<TARGET_FILE:sphCheck> inside ${W}/long_damBreak2D_dp001 0 0 4 4)
