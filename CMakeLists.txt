@@ -33,6 +33,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# VTK's XML reader checks what the suite writes (tests); the programs write VTP themselves.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 if(SPH_ENABLE_OPENMP)
   find_package(OpenMP REQUIRED)

@@ -22,8 +22,10 @@ endif()
 
 sph_sources(io_src io)
 add_library(sphIO STATIC ${io_src})
-# HDF5 and VTK are PUBLIC so that test_io can read the files back with their own readers.
-target_link_libraries(sphIO PUBLIC sphCore ${HDF5_C_LIBRARIES} ${VTK_LIBRARIES} PRIVATE yaml-cpp)
+# HDF5 is PUBLIC so that test_io can read state files back with HDF5's own reader. The
+# programs do not link VTK: particles.vtp is streamed by io/VtpWriter.cpp; the tests read it
+# back with VTK's reader (tests/CMakeLists.txt).
+target_link_libraries(sphIO PUBLIC sphCore ${HDF5_C_LIBRARIES} PRIVATE yaml-cpp)
 target_include_directories(sphIO PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 
 # A concern whose folder holds only headers (so far) is an interface library.

@@ -8,7 +8,8 @@ foreach(dir core kernels neighbours physics boundary integration io geometry fun
   file(GLOB src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(src)
     add_executable(test_${dir} ${src})
-    target_link_libraries(test_${dir} PRIVATE sphCore sphIO sphGeometry sphFunctions GTest::gtest_main)
+    # VTK: the tests read particles.vtp back with VTK's own XML reader.
+    target_link_libraries(test_${dir} PRIVATE sphCore sphIO sphGeometry sphFunctions GTest::gtest_main ${VTK_LIBRARIES})
     target_compile_definitions(test_${dir} PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(test_${dir} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endif()

@@ -1,31 +1,23 @@
-// <time>/particles.vtp with VTK's XML PolyData writer (binary, appended, uncompressed).
-// Points are always 3-D (z = 0 in 2-D) with one vertex cell each, so ParaView draws them in
-// its default Surface representation.
-
+// <time>/particles.vtp: VTK XML PolyData, binary appended, raw (uncompressed), UInt64 block
+// headers, little endian - the layout VTK's vtkXMLPolyDataWriter produces, written here
+// directly from the particle arrays. Each array is streamed through a small chunk buffer, so
+// writing costs no per-particle memory (VTK's writer first copies every field into its own
+// arrays: about 100 B per particle at 200k particles in 3-D, more than the solver's own
+// state). Points are always 3-D (z = 0 in 2-D) with one vertex cell each, so ParaView draws
+// them in its default Surface representation. tests/io/VtpWriterTest.cpp reads the files
+// back with VTK's own reader.
 #include "io/VtpWriter.h"
 
 #include "core/InputError.h"
 #include "io/TimeFolders.h"
 
-#include <vtkCellArray.h>
-#include <vtkCommand.h>
-#include <vtkDoubleArray.h>
-#include <vtkExecutive.h>
-#include <vtkFloatArray.h>
-#include <vtkIdTypeArray.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkTypeInt64Array.h>
-#include <vtkTypeInt8Array.h>
-#include <vtkTypeUInt8Array.h>
-#include <vtkXMLPolyDataWriter.h>
-
-#include <cmath>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
-#include <system_error>
 
 namespace fs = std::filesystem;
 
@@ -33,15 +25,15 @@ namespace sph {
 
 namespace {
 
-// Collects VTK's error messages instead of letting them go to stderr.
-class ErrorCatcher : public vtkCommand {
-public:
-    static ErrorCatcher* New() { return new ErrorCatcher; }
-    void Execute(vtkObject*, unsigned long, void* callData) override {
-        if (callData && message.empty()) message = static_cast<const char*>(callData);
-    }
-    std::string message;
-};
+static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,
+              "VTK's Float32/Float64 are IEEE 754");
+
+bool littleEndian() {
+    const std::uint16_t one = 1;
+    unsigned char b;
+    std::memcpy(&b, &one, 1);
+    return b == 1;
+}
 
 // Double to Float32 for the visual fields; values beyond float range become +-inf rather
 // than undefined behaviour.
@@ -52,27 +44,42 @@ inline float toFloat(double x) {
     return static_cast<float>(x);
 }
 
-void addScalar(vtkPointData* pd, const char* name, const std::vector<Real>& values) {
-    vtkNew<vtkFloatArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(1);
-    a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-    float* out = a->GetPointer(0);
-    for (std::size_t i = 0; i < values.size(); ++i) out[i] = toFloat(values[i]);
-    pd->AddArray(a);
+struct ArrayDesc {
+    const char* name;
+    const char* type;        // VTK type name
+    int components;
+    std::size_t bytesPerValue;
+};
+
+// Writes one appended block: UInt64 byte count, then n * components values produced by
+// value(i, k), converted to T, through a fixed-size chunk.
+template <class T, class Fn>
+void writeBlock(std::ofstream& out, std::size_t n, int components, Fn value) {
+    const std::uint64_t bytes = std::uint64_t(n) * components * sizeof(T);
+    out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+    constexpr std::size_t chunk = 8192;
+    std::array<T, chunk> buf;
+    std::size_t fill = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < components; ++k) {
+            buf[fill++] = value(i, k);
+            if (fill == chunk) {
+                out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(fill * sizeof(T)));
+                fill = 0;
+            }
+        }
+    out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(fill * sizeof(T)));
 }
 
 } // namespace
 
 template <int D>
-void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles,
-                       const std::vector<Real>& p) {
+void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, const std::vector<Real>& p) {
     const std::size_t n = particles.size();
     auto same = [&](std::size_t m, const char* field) {
         if (m != n)
-            throw RunError(file.string() + ": cannot write particles: field '" + field +
-                           "' has " + std::to_string(m) + " entries but there are " +
-                           std::to_string(n) + " particles");
+            throw RunError(file.string() + ": cannot write particles: field '" + field + "' has " +
+                           std::to_string(m) + " entries but there are " + std::to_string(n) + " particles");
     };
     same(particles.v.size(), "v");
     same(particles.rho.size(), "rho");
@@ -82,107 +89,75 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles,
     same(particles.id.size(), "id");
     same(particles.level.size(), "level");
     same(p.size(), "p");
+    if (!littleEndian()) throw RunError(file.string() + ": cannot write particles: big-endian host");
 
-    const vtkIdType nv = static_cast<vtkIdType>(n);
-
+    // The XML header names each array and the offset of its block in the appended data.
+    const ArrayDesc pointData[] = {{"U", "Float32", 3, 4},   {"p", "Float32", 1, 4},  {"rho", "Float32", 1, 4},
+                                   {"mass", "Float32", 1, 4}, {"h", "Float32", 1, 4},  {"type", "UInt8", 1, 1},
+                                   {"id", "Int64", 1, 8},    {"level", "Int8", 1, 1}};
+    std::uint64_t offset = 0;
+    auto next = [&](const ArrayDesc& a) {
+        const std::uint64_t at = offset;
+        offset += sizeof(std::uint64_t) + std::uint64_t(n) * a.components * a.bytesPerValue;
+        return at;
+    };
+    std::ostringstream xml;
+    xml << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        << "  <PolyData>\n"
+        << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
+        << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+        << "      <PointData Scalars=\"p\" Vectors=\"U\">\n";
+    for (const auto& a : pointData)
+        xml << "        <DataArray type=\"" << a.type << "\" Name=\"" << a.name << "\" NumberOfComponents=\""
+            << a.components << "\" format=\"appended\" offset=\"" << next(a) << "\"/>\n";
+    xml << "      </PointData>\n"
+        << "      <Points>\n";
     // Points in double precision: positions of small particles far from the origin need it.
-    vtkNew<vtkDoubleArray> xyz;
-    xyz->SetNumberOfComponents(3);
-    xyz->SetNumberOfTuples(nv);
-    double* px = xyz->GetPointer(0);
-    for (std::size_t i = 0; i < n; ++i) {
-        for (int k = 0; k < 3; ++k) px[3 * i + k] = k < D ? particles.x[i][k] : 0.0;
-    }
-    vtkNew<vtkPoints> points;
-    points->SetData(xyz);
+    xml << "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\""
+        << next({"Points", "Float64", 3, 8}) << "\"/>\n"
+        << "      </Points>\n"
+        << "      <Verts>\n";
+    // One vertex per point: connectivity 0..n-1 and (end) offsets 1..n.
+    xml << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\""
+        << next({"connectivity", "Int64", 1, 8}) << "\"/>\n";
+    xml << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\""
+        << next({"offsets", "Int64", 1, 8}) << "\"/>\n"
+        << "      </Verts>\n"
+        << "    </Piece>\n"
+        << "  </PolyData>\n"
+        << "  <AppendedData encoding=\"raw\">\n   _";
 
-    // One vertex per point: offsets 0..n, connectivity 0..n-1.
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
-    offsets->SetNumberOfTuples(nv + 1);
-    connectivity->SetNumberOfTuples(nv);
-    for (vtkIdType i = 0; i < nv; ++i) {
-        offsets->SetValue(i, i);
-        connectivity->SetValue(i, i);
-    }
-    offsets->SetValue(nv, nv);
-    vtkNew<vtkCellArray> verts;
-    verts->SetData(offsets, connectivity);
-
-    vtkNew<vtkPolyData> poly;
-    poly->SetPoints(points);
-    poly->SetVerts(verts);
-    vtkPointData* pd = poly->GetPointData();
-
-    {
-        vtkNew<vtkFloatArray> u;
-        u->SetName("U");
-        u->SetNumberOfComponents(3);
-        u->SetNumberOfTuples(nv);
-        float* out = u->GetPointer(0);
-        for (std::size_t i = 0; i < n; ++i)
-            for (int k = 0; k < 3; ++k)
-                out[3 * i + k] = k < D ? toFloat(particles.v[i][k]) : 0.0f;
-        pd->AddArray(u);
-    }
-    addScalar(pd, "p", p);
-    addScalar(pd, "rho", particles.rho);
-    addScalar(pd, "mass", particles.mass);
-    addScalar(pd, "h", particles.h);
-    {
-        vtkNew<vtkTypeUInt8Array> a;
-        a->SetName("type");
-        a->SetNumberOfTuples(nv);
-        for (vtkIdType i = 0; i < nv; ++i) a->SetValue(i, particles.type[static_cast<std::size_t>(i)]);
-        pd->AddArray(a);
-    }
-    {
-        vtkNew<vtkTypeInt64Array> a;
-        a->SetName("id");
-        a->SetNumberOfTuples(nv);
-        for (vtkIdType i = 0; i < nv; ++i) a->SetValue(i, particles.id[static_cast<std::size_t>(i)]);
-        pd->AddArray(a);
-    }
-    {
-        vtkNew<vtkTypeInt8Array> a;
-        a->SetName("level");
-        a->SetNumberOfTuples(nv);
-        for (vtkIdType i = 0; i < nv; ++i)
-            a->SetValue(i, particles.level[static_cast<std::size_t>(i)]);
-        pd->AddArray(a);
-    }
-    pd->SetActiveScalars("p");
-    pd->SetActiveVectors("U");
-
-    // particles.vtp -> particles.tmp.vtp beside it.
+    // particles.vtp -> particles.tmp.vtp beside it, then renamed.
     fs::path tmp = file;
     tmp.replace_filename(file.stem().string() + ".tmp" + file.extension().string());
     std::error_code ec;
     if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
-
-    vtkNew<ErrorCatcher> catcher;
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->AddObserver(vtkCommand::ErrorEvent, catcher);
-    writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
-    writer->SetFileName(tmp.c_str());
-    writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();   // raw binary, not base64
-    writer->SetCompressorTypeToNone();
-    writer->SetHeaderTypeToUInt64();   // arrays beyond 4 GiB
-    writer->SetByteOrderToLittleEndian();
-    const int ok = writer->Write();
-    if (!ok || writer->GetErrorCode() != 0) {
-        std::error_code ignore;
-        fs::remove(tmp, ignore);
-        // VTK's message is "ERROR: In <source>, line N\n<class> (<address>): <what>\n":
-        // keep <what>.
-        std::string why = catcher->message;
-        while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-        if (auto nl = why.rfind('\n'); nl != std::string::npos) why = why.substr(nl + 1);
-        if (auto colon = why.find("): "); colon != std::string::npos) why = why.substr(colon + 3);
-        throw RunError(file.string() + ": cannot write particles" +
-                       (why.empty() ? std::string(" (disk full or folder not writable?)")
-                                    : ": " + why));
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw RunError(file.string() + ": cannot write particles (folder missing or not writable)");
+        const std::string head = xml.str();
+        out.write(head.data(), std::streamsize(head.size()));
+        const auto& P = particles;
+        writeBlock<float>(out, n, 3, [&](std::size_t i, int k) { return k < D ? toFloat(P.v[i][k]) : 0.0f; });
+        writeBlock<float>(out, n, 1, [&](std::size_t i, int) { return toFloat(p[i]); });
+        writeBlock<float>(out, n, 1, [&](std::size_t i, int) { return toFloat(P.rho[i]); });
+        writeBlock<float>(out, n, 1, [&](std::size_t i, int) { return toFloat(P.mass[i]); });
+        writeBlock<float>(out, n, 1, [&](std::size_t i, int) { return toFloat(P.h[i]); });
+        writeBlock<std::uint8_t>(out, n, 1, [&](std::size_t i, int) { return P.type[i]; });
+        writeBlock<std::int64_t>(out, n, 1, [&](std::size_t i, int) { return P.id[i]; });
+        writeBlock<std::int8_t>(out, n, 1, [&](std::size_t i, int) { return P.level[i]; });
+        writeBlock<double>(out, n, 3, [&](std::size_t i, int k) { return k < D ? double(P.x[i][k]) : 0.0; });
+        writeBlock<std::int64_t>(out, n, 1, [](std::size_t i, int) { return std::int64_t(i); });
+        writeBlock<std::int64_t>(out, n, 1, [](std::size_t i, int) { return std::int64_t(i + 1); });
+        out << "\n  </AppendedData>\n</VTKFile>\n";
+        out.flush();
+        if (!out) {
+            out.close();
+            std::error_code ignore;
+            fs::remove(tmp, ignore);
+            throw RunError(file.string() + ": cannot write particles (disk full?)");
+        }
     }
     commitTempFile(tmp, file);
 }
