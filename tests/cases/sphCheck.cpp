@@ -224,25 +224,31 @@ int inside(const fs::path& caseDir, const double* lo, const double* hi) {
     return failures || folders == 0 ? 1 : 0;
 }
 
+// Mass: every particle (by id) keeps its mass exactly, no particle appears or disappears, and
+// the total (summed in id order, so that the cell order of the arrays does not matter) is
+// identical in every time folder.
 template <int D>
 int mass(const fs::path& caseDir) {
-    double m0 = -1;
-    std::size_t n0 = 0;
+    std::vector<std::pair<std::int64_t, double>> first;
+    double m0 = 0;
     int folders = 0, failures = 0;
     for (const auto& tf : listTimeFolders(caseDir)) {
         if (!fs::exists(tf.path / "state.h5")) continue;
         auto L = load<D>(tf.path / "state.h5");
+        std::vector<std::pair<std::int64_t, double>> byId;
+        for (std::size_t i = 0; i < L.P.size(); ++i) byId.emplace_back(L.P.id[i], L.P.mass[i]);
+        std::sort(byId.begin(), byId.end());
         double m = 0;
-        for (double mi : L.P.mass) m += mi;
-        if (m0 < 0) {
+        for (const auto& e : byId) m += e.second;
+        if (folders++ == 0) {
+            first = byId;
             m0 = m;
-            n0 = L.P.size();
+            continue;
         }
-        ++folders;
-        if (m != m0 || L.P.size() != n0) {
+        if (byId != first || m != m0) {
             ++failures;
-            std::printf("  t = %g: mass %.17g (initial %.17g), particles %zu (initial %zu)\n", tf.time, m, m0,
-                        L.P.size(), n0);
+            std::printf("  t = %g: mass %.17g (initial %.17g), particles %zu (initial %zu)%s\n", tf.time, m, m0,
+                        byId.size(), first.size(), byId == first ? "" : ", particle masses or ids differ");
         }
     }
     std::printf("mass: %d time folders, total mass %.17g kg, %d differ\n", folders, m0, failures);

@@ -627,7 +627,7 @@ TEST_F(CaseDictionariesTest, BadGeometryEntries) {
     write("system/preProcessDict", kPreProcess2D);
     write("system/controlDict", replaced(kControl2D, "type: forces", "type: force"));
     expectBad("system/controlDict", 22, "functions.obstacleForces.type",
-              {"probes | waterHeight | forces", "did you mean 'forces'?"});
+              {"probes | waterHeight | surgeFront | forces", "did you mean 'forces'?"});
 }
 
 // 20. no walls: only allowed with an explicit domain; no fluid at all
