@@ -59,6 +59,10 @@ set_tests_properties(threads_identical_2D threads_identical_3D PROPERTIES LABELS
 add_test(NAME purgeWrite COMMAND ${S}/purge.sh ${W}/purgeWrite ${T}/damBreak/damBreak2D system/preProcessDict:dp=0.05)
 set_tests_properties(purgeWrite PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 
+# ---- particles leaving the domain are excluded and accounted for
+add_test(NAME exclusion_spillOver2D COMMAND ${S}/exclusion.sh ${W}/exclusion_spillOver2D ${S}/data/spillOver2D)
+set_tests_properties(exclusion_spillOver2D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
 # ---- the stability guard stops a fixed deltaT far above the CFL limit (about 1e-4 s here)
 add_test(NAME guard_fixedDeltaT COMMAND ${S}/guard.sh ${W}/guard_fixedDeltaT ${T}/damBreak/damBreak2D
   system/preProcessDict:dp=0.05 system/controlDict:endTime=0.5 system/controlDict:deltaT=0.004)

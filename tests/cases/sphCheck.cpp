@@ -6,11 +6,13 @@
 //   sphCheck front CASE DATAFILE X0 H TOL MAXLAG     dam-break surge front vs measurement (2-D)
 //   sphCheck inside CASE XMIN YMIN [ZMIN] XMAX YMAX [ZMAX]   fluid stays in the tank, all times
 //   sphCheck mass CASE                               total mass equal in every time folder
+//   sphCheck excluded CASE                           particles + excluded = initial count, ids agree
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -255,6 +257,42 @@ int mass(const fs::path& caseDir) {
     return failures || folders < 2 ? 1 : 0;
 }
 
+// Exclusion: in every time folder, particles + excluded (state.h5 attribute) = the initial
+// count, and the excluded ids are exactly the initial ids that are missing.
+template <int D>
+int excluded(const fs::path& caseDir) {
+    std::vector<std::int64_t> initial;
+    int folders = 0, failures = 0;
+    double last = 0;
+    for (const auto& tf : listTimeFolders(caseDir)) {
+        if (!fs::exists(tf.path / "state.h5")) continue;
+        auto L = load<D>(tf.path / "state.h5");
+        std::vector<std::int64_t> ids(L.P.id.begin(), L.P.id.end());
+        std::sort(ids.begin(), ids.end());
+        if (folders++ == 0) {
+            initial = ids;
+            continue;
+        }
+        std::vector<std::int64_t> gone, recorded;
+        std::set_difference(initial.begin(), initial.end(), ids.begin(), ids.end(), std::back_inserter(gone));
+        const auto s = L.info.strings.find("excludedIds");
+        if (s != L.info.strings.end()) {
+            std::istringstream in(s->second);
+            for (std::int64_t id; in >> id;) recorded.push_back(id);
+        }
+        std::sort(recorded.begin(), recorded.end());
+        const auto c = L.info.scalars.find("excluded");
+        const double count = c == L.info.scalars.end() ? -1 : c->second;
+        last = count;
+        const bool ok = gone == recorded && count == double(gone.size()) && ids.size() + gone.size() == initial.size();
+        if (!ok) ++failures;
+        std::printf("  t = %g: %zu particles, %zu missing, excluded attribute %g, %zu ids recorded%s\n", tf.time,
+                    ids.size(), gone.size(), count, recorded.size(), ok ? "" : "  <-- mismatch");
+    }
+    std::printf("excluded: %d time folders, %g particles excluded at the end, %d mismatches\n", folders, last, failures);
+    return failures || folders < 2 ? 1 : 0;
+}
+
 template <int D>
 int identical(const fs::path& a, const fs::path& b) {
     auto A = load<D>(a), Bs = load<D>(b);
@@ -298,6 +336,8 @@ int main(int argc, char** argv) {
             return D == 2 ? inside<2>(argv[2], lo, hi) : inside<3>(argv[2], lo, hi);
         }
         if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
+        if (cmd == "excluded" && argc == 3)
+            return dimensionOf(argv[2]) == 2 ? excluded<2>(argv[2]) : excluded<3>(argv[2]);
         if (cmd == "identical" && argc == 4)
             return stateFileDimension(argv[2]) == 2 ? identical<2>(argv[2], argv[3]) : identical<3>(argv[2], argv[3]);
         std::cerr << "usage: see the header of tests/cases/sphCheck.cpp\n";
