@@ -61,6 +61,19 @@ struct ParticleSet {
         level.push_back(lvl);
     }
 
+    // The first field whose length differs from x's, or nullptr when all agree.
+    const char* mismatchedField() const {
+        const std::size_t n = x.size();
+        if (v.size() != n) return "v";
+        if (rho.size() != n) return "rho";
+        if (mass.size() != n) return "mass";
+        if (h.size() != n) return "h";
+        if (type.size() != n) return "type";
+        if (id.size() != n) return "id";
+        if (level.size() != n) return "level";
+        return nullptr;
+    }
+
     std::size_t count(ParticleType t) const {
         std::size_t n = 0;
         for (auto ti : type) n += (ti == static_cast<std::uint8_t>(t));

@@ -212,18 +212,9 @@ template <int D>
 void validateForWrite(const Context& c, const ParticleSet<D>& ps, const StateInfo& info,
                       const std::vector<ExtraArray>& extras) {
     const std::size_t n = ps.size();
-    auto same = [&](std::size_t m, const char* field) {
-        if (m != n)
-            throw RunError(c.file.string() + ": cannot write state: field '" + field + "' has " +
-                           std::to_string(m) + " entries but x has " + std::to_string(n));
-    };
-    same(ps.v.size(), "v");
-    same(ps.rho.size(), "rho");
-    same(ps.mass.size(), "mass");
-    same(ps.h.size(), "h");
-    same(ps.type.size(), "type");
-    same(ps.id.size(), "id");
-    same(ps.level.size(), "level");
+    if (const char* field = ps.mismatchedField())
+        throw RunError(c.file.string() + ": cannot write state: field '" + field +
+                       "' does not have one entry per particle (x has " + std::to_string(n) + ")");
     if (info.dimension != 0 && info.dimension != D)
         throw RunError(c.file.string() + ": cannot write state: StateInfo.dimension is " +
                        std::to_string(info.dimension) + " but the particles are " +

@@ -76,19 +76,10 @@ void writeBlock(std::ofstream& out, std::size_t n, int components, Fn value) {
 template <int D>
 void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, const std::vector<Real>& p) {
     const std::size_t n = particles.size();
-    auto same = [&](std::size_t m, const char* field) {
-        if (m != n)
-            throw RunError(file.string() + ": cannot write particles: field '" + field + "' has " +
-                           std::to_string(m) + " entries but there are " + std::to_string(n) + " particles");
-    };
-    same(particles.v.size(), "v");
-    same(particles.rho.size(), "rho");
-    same(particles.mass.size(), "mass");
-    same(particles.h.size(), "h");
-    same(particles.type.size(), "type");
-    same(particles.id.size(), "id");
-    same(particles.level.size(), "level");
-    same(p.size(), "p");
+    const char* field = p.size() != n ? "p" : particles.mismatchedField();
+    if (field)
+        throw RunError(file.string() + ": cannot write particles: field '" + field +
+                       "' does not have one entry per particle (there are " + std::to_string(n) + ")");
     if (!littleEndian()) throw RunError(file.string() + ": cannot write particles: big-endian host");
 
     // The XML header names each array and the offset of its block in the appended data.
