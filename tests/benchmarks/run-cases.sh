@@ -42,9 +42,11 @@ run() {
     steps=$(grep 'M particle-steps/s' "$c/log.sphFoam" | sed 's/.*(\([0-9]*\) steps.*/\1/')
     total=$(grep '^    total' "$c/log.sphFoam" | awk '{print $2}')
     rss=$(cat "$c/rss")
-    awk -v name="$name" -v n="$n" -v steps="$steps" -v total="$total" -v rss="$rss" -v end="$end" -v th="$threads" 'BEGIN {
-        printf "| %-26s | %9d | %7d | %7.1f | %6.3f | %8.2f | %9.0f | %3d |\n",
-            name, n, steps, end, total, n * steps / total / 1e6, total / end, rss * 1024 / n, th }'
+    local simulated   # the time actually simulated: the last time the log wrote
+    simulated=$(grep '^Time = ' "$c/log.sphFoam" | tail -1 | awk '{print $3}')
+    awk -v name="$name" -v n="$n" -v steps="$steps" -v total="$total" -v rss="$rss" -v sim="$simulated" -v th="$threads" 'BEGIN {
+        printf "| %-26s | %9d | %7d | %7.4f | %8.3f | %8.2f | %9.0f | %9.0f | %3d |\n",
+            name, n, steps, sim, total, n * steps / total / 1e6, total / sim, rss * 1024 / n, th }'
 }
 
 echo "sphSuite whole-case benchmark: $(date -u +%F), commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo ?), $(nproc) cores, $threads threads"
