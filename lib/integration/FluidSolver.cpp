@@ -126,6 +126,8 @@ void FluidSolver<D>::sortByCell() {
         xStart_.clear();   // scratch contents only; no step in progress
         rhoStart_.clear();
     }
+    // Cells holding fluid: DBC wall particles with none around them skip the pair loop.
+    grid_.markCells(P_.x, [&](std::size_t i) { return P_.type[i] == fluidType; });
 }
 
 template <int D>

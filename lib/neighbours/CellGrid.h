@@ -48,33 +48,53 @@ public:
     // cell containing xi (including it). Ranges are visited in a fixed order (deterministic).
     template <class Fn>
     SPH_HOST_DEVICE void forEachNeighbourRange(const Vec<D>& xi, Fn&& fn) const {
+        const std::uint32_t* s = start_.data();
+        forEachStencilRow(xi, [&](std::int64_t c0, std::int64_t c1) { fn(s[c0], s[c1 + 1]); });
+    }
+
+    // Marks the cells holding a particle for which keep(index) is true (after sort(); the
+    // positions are the sorted ones). anyMarkedNear tells whether any cell of the stencil around
+    // x is marked: a DBC wall particle with no fluid cell around it has no interaction at all.
+    template <class Keep>
+    void markCells(const std::vector<Vec<D>>& x, Keep keep) {
+        marked_.assign(static_cast<std::size_t>(nCells_), 0);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (keep(i)) marked_[static_cast<std::size_t>(cellOf(x[i]))] = 1;
+    }
+    bool anyMarkedNear(const Vec<D>& x) const {
+        if (marked_.empty()) return true;  // nothing marked yet: assume every cell may matter
+        bool any = false;
+        const std::uint8_t* m = marked_.data();
+        forEachStencilRow(x, [&](std::int64_t row0, std::int64_t row1) {
+            for (std::int64_t c = row0; c <= row1; ++c) any |= m[c] != 0;
+        });
+        return any;
+    }
+
+private:
+    // Calls fn(first, last) with the first and last cell index of each stencil row around x.
+    template <class Fn>
+    void forEachStencilRow(const Vec<D>& xi, Fn&& fn) const {
         const int k = k_;
         const int cx = coord(xi, 0);
         const int x0 = cx - k > 0 ? cx - k : 0;
         const int x1 = cx + k < n_[0] ? cx + k : n_[0] - 1;
-        const std::uint32_t* s = start_.data();
+        const int cy = coord(xi, 1);
+        const int y0 = cy - k > 0 ? cy - k : 0, y1 = cy + k < n_[1] ? cy + k : n_[1] - 1;
         if constexpr (D == 2) {
-            const int cy = coord(xi, 1);
-            const int y0 = cy - k > 0 ? cy - k : 0, y1 = cy + k < n_[1] ? cy + k : n_[1] - 1;
-            for (int y = y0; y <= y1; ++y) {
-                const std::int64_t row = std::int64_t(y) * n_[0];
-                fn(s[row + x0], s[row + x1 + 1]);
-            }
+            for (int y = y0; y <= y1; ++y) fn(std::int64_t(y) * n_[0] + x0, std::int64_t(y) * n_[0] + x1);
         } else {
-            const int cy = coord(xi, 1);
             const int cz = coord(xi, 2);
-            const int y0 = cy - k > 0 ? cy - k : 0, y1 = cy + k < n_[1] ? cy + k : n_[1] - 1;
             const int z0 = cz - k > 0 ? cz - k : 0, z1 = cz + k < n_[2] ? cz + k : n_[2] - 1;
-            for (int z = z0; z <= z1; ++z) {
+            for (int z = z0; z <= z1; ++z)
                 for (int y = y0; y <= y1; ++y) {
                     const std::int64_t row = (std::int64_t(z) * n_[1] + y) * n_[0];
-                    fn(s[row + x0], s[row + x1 + 1]);
+                    fn(row + x0, row + x1);
                 }
-            }
         }
     }
 
-private:
+    std::vector<std::uint8_t> marked_;
     Vec<D> lo_{};
     Real cellSize_ = 0, invCell_ = 0;
     int k_ = 1;

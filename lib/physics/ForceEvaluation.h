@@ -70,6 +70,12 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
         const Real pi = p[i];
         const Real ci = cs[i];
         const bool iFluid = type[i] == fluid;
+        if (!iFluid && !in.grid.anyMarkedNear(xi)) {  // a dry wall particle: nothing to do
+            out.acc[i] = Vec<D>::zero();
+            out.drho[i] = 0;
+            maxC = std::max(maxC, ci);
+            continue;
+        }
         Vec<D> acc = Vec<D>::zero();
         Real drho = 0;
         Real muI = 0;
