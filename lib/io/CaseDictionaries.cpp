@@ -273,6 +273,11 @@ Schemes readSchemes(const fs::path& file) {
                                             {"lust", BoundaryType::lust},
                                             {"integral", BoundaryType::integral}},
                                            s.boundary);
+    // LUST and INTEGRAL are names of the contract (DESIGN.md) that this version does not
+    // implement yet: refuse them rather than silently run DBC.
+    if (s.boundary != BoundaryType::dbc)
+        d.fail("boundary", "'" + toString(s.boundary) +
+                               "' is not implemented in this version of sphSuite (only dbc is); use boundary: dbc");
     const std::vector<std::pair<std::string, DensityDiffusionType>> dd = {
         {"none", DensityDiffusionType::none},
         {"molteni", DensityDiffusionType::molteni},
@@ -414,6 +419,15 @@ CaseSettings readCase(const fs::path& caseDir, bool withControl, bool withPrePro
     if (withControl) c.control = readControlDict(caseDir / "system" / "controlDict", dim);
     c.schemes = readSchemes(caseDir / "system" / "sphSchemes");
     if (withPreProcess) c.preProcess = readPreProcessDict(caseDir / "system" / "preProcessDict", dim);
+    // Variable resolution (system/refinementDict) is not implemented yet: a case that asks
+    // for it is refused; an absent file or `enabled: false` means uniform resolution.
+    const fs::path refinement = caseDir / "system" / "refinementDict";
+    if (fs::exists(refinement, ec)) {
+        YamlDict r = YamlDict::load(refinement);
+        if (r.getBool("enabled", true))
+            r.fail("enabled", "variable resolution is not implemented in this version of sphSuite: "
+                              "set enabled: false or remove system/refinementDict");
+    }
     return c;
 }
 

@@ -73,7 +73,10 @@ add_test(NAME badInput_sphFoam_unknownKey COMMAND ${S}/badInput.sh ${W}/bad1 ${T
   system/controlDict:endTme=1)
 add_test(NAME badInput_sphPreProcess_negativeDp COMMAND ${S}/badInput.sh ${W}/bad2 ${T}/damBreak/damBreak2D sphPreProcess
   system/preProcessDict:dp=-0.01)
-set_tests_properties(badInput_sphFoam_unknownKey badInput_sphPreProcess_negativeDp PROPERTIES LABELS integration
+# a system/refinementDict asking for variable resolution, which this version does not have
+add_test(NAME badInput_sphFoam_refinement COMMAND ${S}/badInput.sh ${W}/bad3 ${T}/damBreak/damBreak2D sphFoam
+  system/refinementDict:enabled=true)
+set_tests_properties(badInput_sphFoam_unknownKey badInput_sphPreProcess_negativeDp badInput_sphFoam_refinement PROPERTIES LABELS integration
   ENVIRONMENT "${ENV_VARS}")
 
 # ---- physics: still water for 5 s at the tutorial's dp 0.025 (tens of thousands of steps)

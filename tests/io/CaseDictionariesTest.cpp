@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <unistd.h>
 #include <cstdlib>
 #include <iostream>
 #include <fstream>
@@ -669,3 +670,21 @@ TEST_F(CaseDictionariesTest, StandaloneReaderUsesPathAsGiven) {
 }
 
 } // namespace
+
+// Names of the contract that this version does not implement are refused, never ignored.
+TEST(CaseDictionariesUnimplemented, BoundaryOtherThanDbcIsRefused) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sph_unimpl_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "sphSchemes";
+    std::ofstream(file) << "kernel: wendlandC2\nboundary: lust\n";
+    try {
+        sph::readSchemes(file);
+        ADD_FAILURE() << "lust accepted";
+    } catch (const sph::InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find(file.string() + ":2"), std::string::npos) << m;
+        EXPECT_NE(m.find("boundary"), std::string::npos) << m;
+        EXPECT_NE(m.find("not implemented"), std::string::npos) << m;
+    }
+    std::filesystem::remove_all(dir);
+}
