@@ -10,6 +10,13 @@ namespace sph {
 
 namespace {
 
+// The light per-particle loops (gather, equation of state, time-scheme updates) run on one
+// thread below this many particles: they cost a few ns per particle, less than waking the
+// other threads, and on a busy machine each parallel region's barrier waits for a thread the
+// scheduler has parked (a 7k-particle dam break spent 40 % of its time in the sort that way).
+// The pair loop, which dominates, is always parallel.
+constexpr std::size_t kParallelMin = 50000;
+
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -102,7 +109,7 @@ void FluidSolver<D>::sortByCell() {
     // only a re-sort in the middle of a step needs scratch of its own.
     std::vector<Vec<D>>& sv = midStep ? scratchVec_ : xStart_;
     std::vector<Real>& sr = midStep ? scratchReal_ : rhoStart_;
-#pragma omp parallel
+#pragma omp parallel if (P_.size() >= kParallelMin)
     {
         gatherInRegion(P_.x, sv, perm_);
         gatherInRegion(P_.v, sv, perm_);
@@ -135,7 +142,7 @@ void FluidSolver<D>::updatePressure() {
     const std::size_t n = P_.size();
     p_.resize(n);
     c_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
         p_[i] = eos_.pressure(P_.rho[i]);
         c_[i] = eos_.soundSpeed(P_.rho[i]);
@@ -196,7 +203,7 @@ void FluidSolver<D>::advanceSymplectic(Real dt) {
     const std::size_t n = P_.size();
     const Real half = Real(0.5) * dt;
     const Real rhoRef = prm_.rho0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
         if (P_.type[i] == fluidType) {
             P_.rho[i] = rhoStart_[i] + half * f_.drho[i];
@@ -218,7 +225,7 @@ void FluidSolver<D>::advanceSymplectic(Real dt) {
     t_.interactions += seconds(te, tf);
     t_.integration -= seconds(ts, tf);   // advance() adds the whole interval
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
         const Real eps = -(f_.drho[i] / P_.rho[i]) * dt;
         const Real rhoNew = rhoStart_[i] * (2 - eps) / (2 + eps);
@@ -246,7 +253,7 @@ void FluidSolver<D>::advanceVerlet(Real dt) {
     ++verletCounter_;
     const bool reset = verletCounter_ % verletResetInterval == 0;
     const Real rhoRef = prm_.rho0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
         const Real rhoNew = reset ? P_.rho[i] + dt * f_.drho[i] : rhoPrev_[i] + 2 * dt * f_.drho[i];
         if (P_.type[i] == fluidType) {

@@ -29,7 +29,7 @@ template <int D>
 void CellGrid<D>::sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm) {
     const std::size_t n = x.size();
     cellIdx_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= 50000)  // cheap per particle: see FluidSolver.cpp
     for (std::size_t i = 0; i < n; ++i) cellIdx_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
 
     // Counting sort: serial, stable and O(N + cells); it costs a few percent of a force
