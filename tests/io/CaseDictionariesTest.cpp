@@ -290,7 +290,7 @@ TEST_F(CaseDictionariesTest, ThreeDimensionalCaseAndAlternativeForms) {
           "functions:\n  f:\n    type: forces\n    patches: [a, b]\n    CofR: [1, 2, 3]\n"
           "    sampleInterval: 0.01\n");
     write("system/sphSchemes",
-          "kernel: quinticSpline\nhOverDp: 2\nboundary: integral\ndensityDiffusion: none\n"
+          "kernel: quinticSpline\nhOverDp: 2\nboundary: dbc\ndensityDiffusion: none\n"
           "timeScheme: verlet\n");
     write("system/preProcessDict",
           "dp: 0.05\nwalls:\n  tank: {box: {min: [0, 0, 0], max: [1, 2, 3]}, open: [top, front, xMax]}\n"
@@ -323,7 +323,7 @@ TEST_F(CaseDictionariesTest, ThreeDimensionalCaseAndAlternativeForms) {
     EXPECT_EQ(cs.control.functions[0].sampleInterval, 0.01);
     EXPECT_EQ(cs.schemes.kernel, KernelType::quinticSpline);
     EXPECT_EQ(cs.schemes.hOverDp, 2);
-    EXPECT_EQ(cs.schemes.boundary, BoundaryType::integral);
+    EXPECT_EQ(cs.schemes.boundary, BoundaryType::dbc);
     EXPECT_EQ(cs.schemes.densityDiffusion, DensityDiffusionType::none);
     EXPECT_EQ(cs.schemes.timeScheme, TimeScheme::verlet);
     EXPECT_EQ(cs.preProcess->walls[0].openFaces, unsigned(faceZMax | faceYMin | faceXMax));
@@ -331,11 +331,11 @@ TEST_F(CaseDictionariesTest, ThreeDimensionalCaseAndAlternativeForms) {
 }
 
 TEST_F(CaseDictionariesTest, SchemesScalarDiffusionAndEmptyFile) {
-    write("system/sphSchemes", "densityDiffusion: fourtakas\nboundary: lust\nkernel: cubicSpline\n");
+    write("system/sphSchemes", "densityDiffusion: fourtakas\nboundary: dbc\nkernel: cubicSpline\n");
     Schemes s = readSchemes(dir / "system" / "sphSchemes");
     EXPECT_EQ(s.densityDiffusion, DensityDiffusionType::fourtakas);
     EXPECT_EQ(s.delta, 0.1);
-    EXPECT_EQ(s.boundary, BoundaryType::lust);
+    EXPECT_EQ(s.boundary, BoundaryType::dbc);
     EXPECT_EQ(s.kernel, KernelType::cubicSpline);
     write("system/sphSchemes", "# nothing but a comment\n");
     s = readSchemes(dir / "system" / "sphSchemes");
