@@ -11,6 +11,7 @@ foreach(dir core kernels neighbours physics boundary adaptivity integration io g
     # VTK: the tests read particles.vtp back with VTK's own XML reader.
     target_link_libraries(test_${dir} PRIVATE sphCore sphIO sphGeometry sphFunctions GTest::gtest_main ${VTK_LIBRARIES})
     target_compile_definitions(test_${dir} PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_include_directories(test_${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})   # tests/support
     gtest_discover_tests(test_${dir} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()

@@ -1,9 +1,7 @@
 // Cost of each physics term in the pair loop: the same particles evaluated with each policy
 // combination. A term that is off is compiled out (NoDensityDiffusion), so "off" is the
 // baseline loop itself; the cost of a term is the difference to that baseline.
-#include "neighbours/CellGrid.h"
-#include "physics/ForceModel.h"
-#include "physics/TaitEquationOfState.h"
+#include "support/LatticeScene.h"
 
 #include <benchmark/benchmark.h>
 
@@ -14,58 +12,23 @@ using namespace sph;
 namespace {
 
 template <int D>
-struct Scene {
-    ParticleSet<D> P;
-    PhysicsParameters<D> prm;
-    CellGrid<D> grid;
-    std::vector<Real> p, c;
-
-    Scene(int n, int cellsPerRadius) {
-        const double dp = 0.01;
-        prm.rho0 = 1000;
-        prm.gamma = 7;
-        prm.c0 = 30;
-        prm.B = prm.c0 * prm.c0 * prm.rho0 / prm.gamma;
-        prm.h = 1.3 * dp;
-        prm.eta2 = 0.01 * prm.h * prm.h;
-        prm.alpha = 0.01;
-        prm.nu = 1e-6;
-        prm.delta = 0.1;
-        prm.gravity = Vec<D>::zero();
-        prm.gravity[D - 1] = -9.81;
-        std::mt19937 rng(3);
-        std::uniform_real_distribution<double> u(-1, 1);
-        const int total = D == 2 ? n * n : n * n * n;
-        for (int q = 0; q < total; ++q) {
-            const int idx[3] = {q % n, (q / n) % n, q / (n * n)};
-            Vec<D> x, v;
-            for (int k = 0; k < D; ++k) {
-                x[k] = (idx[k] + 0.5 + 0.1 * u(rng)) * dp;
-                v[k] = 0.1 * u(rng);
-            }
-            P.push_back(x, v, 1000 * (1 + 0.001 * u(rng)), 1000 * std::pow(dp, D), prm.h, ParticleType::fluid, q);
-        }
-        Vec<D> lo = Vec<D>::zero(), hi;
-        for (int k = 0; k < D; ++k) {
-            lo[k] = -dp;
-            hi[k] = (n + 1) * dp;
-        }
-        grid.setup(lo, hi, 2.05 * prm.h, cellsPerRadius);
-        std::vector<std::uint32_t> perm;
-        grid.sort(P.x, perm);
-        ParticleSet<D> S = P;
-        for (std::size_t i = 0; i < perm.size(); ++i) {
-            S.x[i] = P.x[perm[i]];
-            S.v[i] = P.v[perm[i]];
-            S.rho[i] = P.rho[perm[i]];
-        }
-        P = S;
-        TaitEquationOfState eos{prm.rho0, prm.gamma, prm.B, prm.c0};
-        for (auto r : P.rho) {
-            p.push_back(eos.pressure(r));
-            c.push_back(eos.soundSpeed(r));
-        }
-    }
+struct Scene : sph::testing::LatticeScene<D> {
+    Scene(int n, int cellsPerRadius)
+        : sph::testing::LatticeScene<D>([&] {
+              sph::testing::LatticeOptions o;
+              o.n = n;
+              o.jitter = 0.1;
+              o.dv = 0.1;
+              o.drho = 0.001;
+              o.seed = 3;
+              o.gravity = true;
+              o.c0 = 30;
+              o.alpha = 0.01;
+              o.nu = 1e-6;
+              o.cellRadiusOverH = 2.05;   // Wendland support 2h plus the solver's skin
+              o.cellsPerRadius = cellsPerRadius;
+              return o;
+          }()) {}
 };
 
 template <int D>

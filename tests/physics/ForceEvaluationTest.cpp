@@ -1,8 +1,6 @@
 // The pair loop: conservation laws that hold to round-off for any particle arrangement, and
 // what each density-diffusion policy does to a hydrostatic column.
-#include "neighbours/CellGrid.h"
-#include "physics/ForceModel.h"
-#include "physics/TaitEquationOfState.h"
+#include "support/LatticeScene.h"
 
 #include <gtest/gtest.h>
 
@@ -12,74 +10,11 @@ using namespace sph;
 
 namespace {
 
+// Jittered lattice of n^D fluid particles, spacing dp, random velocities and densities.
 template <int D>
-struct Fixture {
-    ParticleSet<D> P;
-    PhysicsParameters<D> prm;
-    CellGrid<D> grid;
-    std::vector<Real> p, c;
-
-    // Jittered lattice of n^D fluid particles, spacing dp, random velocities and densities.
-    Fixture(int n, double dp, double jitter, double dv, double drho, unsigned seed, bool gravity) {
-        std::mt19937 rng(seed);
-        std::uniform_real_distribution<double> u(-1, 1);
-        prm.rho0 = 1000;
-        prm.gamma = 7;
-        prm.c0 = 20;
-        prm.B = prm.c0 * prm.c0 * prm.rho0 / prm.gamma;
-        prm.h = 1.3 * dp;
-        prm.eta2 = 0.01 * prm.h * prm.h;
-        prm.alpha = 0.05;
-        prm.nu = 1e-3;
-        prm.delta = 0.1;
-        for (int k = 0; k < D; ++k) prm.gravity[k] = 0;
-        if (gravity) prm.gravity[D - 1] = -9.81;
-        const int total = D == 2 ? n * n : n * n * n;
-        for (int q = 0; q < total; ++q) {
-            int idx[3] = {q % n, (q / n) % n, q / (n * n)};
-            Vec<D> x, v;
-            for (int k = 0; k < D; ++k) {
-                x[k] = (idx[k] + 0.5) * dp + jitter * dp * u(rng);
-                v[k] = dv * u(rng);
-            }
-            const Real rho = prm.rho0 * (1 + drho * u(rng));
-            P.push_back(x, v, rho, prm.rho0 * std::pow(dp, D), prm.h, ParticleType::fluid, q);
-        }
-        Vec<D> lo, hi;
-        for (int k = 0; k < D; ++k) {
-            lo[k] = -dp;
-            hi[k] = (n + 1) * dp;
-        }
-        grid.setup(lo, hi, 3 * prm.h);  // covers every kernel's support (quintic: 3h)
-        std::vector<std::uint32_t> perm;
-        grid.sort(P.x, perm);
-        ParticleSet<D> S = P;
-        for (std::size_t i = 0; i < perm.size(); ++i) {
-            S.x[i] = P.x[perm[i]];
-            S.v[i] = P.v[perm[i]];
-            S.rho[i] = P.rho[perm[i]];
-            S.id[i] = P.id[perm[i]];
-        }
-        P = S;
-        updateEos();
-    }
-
-    void updateEos() {
-        TaitEquationOfState eos{prm.rho0, prm.gamma, prm.B, prm.c0};
-        p.resize(P.size());
-        c.resize(P.size());
-        for (std::size_t i = 0; i < P.size(); ++i) {
-            p[i] = eos.pressure(P.rho[i]);
-            c[i] = eos.soundSpeed(P.rho[i]);
-        }
-    }
-
-    ForceResult<D> evaluate(const Schemes& s, const ViscositySettings& v) {
-        auto model = makeForceModel<D>(s, v, prm);
-        ForceResult<D> out;
-        model->evaluate(ForceInput<D>{P, p, c, grid, prm}, out);
-        return out;
-    }
+struct Fixture : sph::testing::LatticeScene<D> {
+    Fixture(int n, double dp, double jitter, double dv, double drho, unsigned seed, bool gravity)
+        : sph::testing::LatticeScene<D>(sph::testing::LatticeOptions{n, dp, jitter, dv, drho, seed, gravity}) {}
 };
 
 Schemes schemes(DensityDiffusionType d, KernelType k = KernelType::wendlandC2) {
