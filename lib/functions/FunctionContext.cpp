@@ -5,6 +5,7 @@
 #include "io/StateFile.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace sph {
 
@@ -45,6 +46,12 @@ FunctionContext makeFunctionContext(const CaseSettings& s, const StateInfo& star
         if (scalar("h", h) && h > 0) c.dp = h / c.hOverDp;
         else throw RunError("function objects: the state file holds no particle spacing 'dp': "
                             "re-run sphPreProcess");
+    }
+    c.viscosity = s.physics.viscosity;
+    if (auto it = start.strings.find("wallPatches"); it != start.strings.end()) {
+        std::istringstream in(it->second);
+        FunctionContext::WallPatch w;
+        while (in >> w.name >> w.first >> w.count) c.wallPatches.push_back(w);
     }
     const char* axis[3] = {"X", "Y", "Z"};
     c.hasDomain = true;

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -27,6 +28,13 @@ struct FunctionContext {
     bool hasDomain = false;             // state scalars domainMin*/domainMax*
     Vector3 domainMin{0, 0, 0}, domainMax{0, 0, 0};
     double startTime = 0;               // the time the run (or the post-processing) starts from
+    ViscositySettings viscosity;        // for the viscous part of wall forces
+    // Wall patches (state string `wallPatches`): name and particle id range [first, first+count).
+    struct WallPatch {
+        std::string name;
+        long long first = 0, count = 0;
+    };
+    std::vector<WallPatch> wallPatches;
 };
 
 // rho0, B, gamma, dp and the domain from the state file's scalars (as sphPreProcess wrote

@@ -1,6 +1,7 @@
 #include "functions/FunctionObjectList.h"
 
 #include "core/InputError.h"
+#include "functions/Forces.h"
 #include "functions/Locations.h"
 #include "functions/Probes.h"
 #include "functions/SampleSchedule.h"
@@ -16,7 +17,7 @@ namespace sph {
 namespace fs = std::filesystem;
 
 bool isImplementedFunctionType(const std::string& type) {
-    return type == "probes" || type == "waterHeight" || type == "surgeFront";
+    return type == "probes" || type == "waterHeight" || type == "surgeFront" || type == "forces";
 }
 
 fs::path functionOutputDir(const FunctionContext& ctx, const std::string& name) {
@@ -33,6 +34,7 @@ FunctionObjectList<D>::FunctionObjectList(const std::vector<FunctionObjectSpec>&
         if (s.type == "probes") f = std::make_unique<Probes<D>>(s, ctx_);
         else if (s.type == "waterHeight") f = std::make_unique<WaterHeight<D>>(s, ctx_);
         else if (s.type == "surgeFront") f = std::make_unique<SurgeFront<D>>(s, ctx_);
+        else if (s.type == "forces") f = std::make_unique<Forces<D>>(s, ctx_);
         if (!f) {
             if (!options_.offline) {
                 skipped_.push_back(s.name + " (" + s.type + ")");
@@ -40,7 +42,7 @@ FunctionObjectList<D>::FunctionObjectList(const std::vector<FunctionObjectSpec>&
             }
             throw InputError(ctx_.dictFile.string(), s.line, functionKey(ctx_, s, "type"),
                              "function type '" + s.type +
-                                 "' is not available in this version (available: probes, waterHeight, surgeFront)");
+                                 "' is not available in this version (available: probes, waterHeight, surgeFront, forces)");
         }
         Entry e;
         e.dir = functionOutputDir(ctx_, s.name);

@@ -6,6 +6,7 @@
 //   sphCheck front CASE DATAFILE X0 H TOL MAXLAG     dam-break surge front vs measurement (2-D)
 //   sphCheck inside CASE XMIN YMIN [ZMIN] XMAX YMAX [ZMAX]   fluid stays in the tank, all times
 //   sphCheck mass CASE                               total mass equal in every time folder
+//   sphCheck tankForce CASE TIME CSV TOL             forces.csv's vertical force vs the fluid weight
 //   sphCheck excluded CASE                           particles + excluded = initial count, ids agree
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
 #include "io/StateFile.h"
@@ -293,6 +294,30 @@ int excluded(const fs::path& caseDir) {
     return failures || folders < 2 ? 1 : 0;
 }
 
+// Forces on a settled tank: the vertical force in the last row of forces.csv (pressure +
+// viscous) against the weight of the fluid in the state at TIME.
+template <int D>
+int tankForce(const fs::path& caseDir, const std::string& time, const fs::path& csv, double tol) {
+    auto L = load<D>(caseDir / time / "state.h5");
+    double m = 0;
+    for (std::size_t i = 0; i < L.P.size(); ++i)
+        if (L.P.type[i] == 0) m += L.P.mass[i];
+    const double weight = m * 9.81;
+    std::ifstream in(csv);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty() && line[0] != 'T') last = line;
+    std::vector<double> v;
+    std::istringstream s(last);
+    for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
+    if (v.size() < 7) throw std::runtime_error("no data row in " + csv.string());
+    const double vertical = v[1 + (D - 1)] + v[4 + (D - 1)];  // Fp + Fv, vertical component
+    const double err = (vertical + weight) / weight;
+    std::printf("forces: t = %s: vertical force on the walls %.6g N, fluid weight %.6g N: %+.3f %% (tolerance %.1f %%)\n",
+                time.c_str(), vertical, weight, 100 * err, 100 * tol);
+    return std::fabs(err) <= tol ? 0 : 1;
+}
+
 template <int D>
 int identical(const fs::path& a, const fs::path& b) {
     auto A = load<D>(a), Bs = load<D>(b);
@@ -336,6 +361,9 @@ int main(int argc, char** argv) {
             return D == 2 ? inside<2>(argv[2], lo, hi) : inside<3>(argv[2], lo, hi);
         }
         if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
+        if (cmd == "tankForce" && argc == 6)
+            return dimensionOf(argv[2]) == 2 ? tankForce<2>(argv[2], argv[3], argv[4], std::stod(argv[5]))
+                                             : tankForce<3>(argv[2], argv[3], argv[4], std::stod(argv[5]));
         if (cmd == "excluded" && argc == 3)
             return dimensionOf(argv[2]) == 2 ? excluded<2>(argv[2]) : excluded<3>(argv[2]);
         if (cmd == "identical" && argc == 4)

@@ -170,6 +170,18 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
                     {"densityDiffusion", toString(cs.schemes.densityDiffusion)},
                     {"timeScheme", toString(cs.schemes.timeScheme)},
                     {"c0Mode", r.c0Auto ? "auto" : "given"}};
+    // Wall patches for the forces function object: each wall entry's particles are one
+    // contiguous id range (walls first, in dictionary order): "name first count ...".
+    {
+        std::ostringstream patches;
+        std::int64_t first = 0;
+        for (const auto& e : r.entries) {
+            if (!e.wall) continue;
+            patches << e.name << ' ' << first << ' ' << e.count << ' ';
+            first += std::int64_t(e.count);
+        }
+        info.strings["wallPatches"] = patches.str();
+    }
 
     // A 0/ folder made here is removed again if writing fails; the io functions write to a
     // temporary name and rename, so existing files are replaced whole or not at all.
