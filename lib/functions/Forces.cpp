@@ -20,6 +20,28 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
+// A wall particle belongs to the face of its box along whose axis it lies farthest outside
+// the inner box; ties (the corners) go to the later axis, so the floor carries the corners
+// under it.
+template <int D>
+bool inPatch(const FunctionContext::WallPatch& w, std::int64_t id, const Vec<D>& x) {
+    if (id < w.first || id >= w.first + w.count) return false;
+    if (w.faceAxis < 0) return true;
+    int axis = -1;
+    double far = 0;
+    bool maxSide = false;
+    for (int k = 0; k < D; ++k) {
+        const double below = w.boxMin[k] - x[k], above = x[k] - w.boxMax[k];
+        const double d = std::max(below, above);
+        if (d > 0 && d >= far) {
+            far = d;
+            axis = k;
+            maxSide = above > below;
+        }
+    }
+    return axis == w.faceAxis && maxSide == w.faceMax;
+}
+
 template <int D, class Kernel>
 WallForces sumForces(SampleInput<D>& in, const std::vector<FunctionContext::WallPatch>& patches, const Vector3& cofr) {
     WallForces out;
@@ -33,7 +55,7 @@ WallForces sumForces(SampleInput<D>& in, const std::vector<FunctionContext::Wall
     for (std::size_t j = 0; j < P.size(); ++j) {
         if (P.type[j] != static_cast<std::uint8_t>(ParticleType::wall)) continue;
         bool member = false;
-        for (const auto& w : patches) member = member || (P.id[j] >= w.first && P.id[j] < w.first + w.count);
+        for (const auto& w : patches) member = member || inPatch(w, P.id[j], P.x[j]);
         if (!member) continue;
         const Vec<D> xj = P.x[j];
         const double pj = pressure(P.rho[j]), cj = sound(P.rho[j]);
@@ -94,10 +116,32 @@ WallForces wallForces(SampleInput<D>& in, const std::vector<FunctionContext::Wal
 
 template <int D>
 Forces<D>::Forces(const FunctionObjectSpec& spec, const FunctionContext& ctx) : FunctionObject<D>(spec) {
+    // "tank" is a whole wall entry; "tank.left" one face of its box (face names as `open:`).
+    static const char* faces2[] = {"left", "right", "bottom", "top"};
+    static const char* faces3[] = {"left", "right", "front", "back", "bottom", "top"};
     for (const auto& name : spec.patches) {
         bool found = false;
-        for (const auto& w : ctx.wallPatches)
-            if (w.name == name) {
+        const auto dot = name.find('.');
+        const std::string wall = name.substr(0, dot);
+        int axis = -1;
+        bool maxSide = false;
+        if (dot != std::string::npos) {
+            const std::string face = name.substr(dot + 1);
+            for (int f = 0; f < 2 * D; ++f)
+                if (face == (D == 2 ? faces2[f] : faces3[f])) {
+                    axis = f / 2;
+                    maxSide = f % 2 == 1;
+                }
+            if (axis < 0)
+                throw InputError(ctx.dictFile.string(), spec.line, functionKey(ctx, spec, "patches"),
+                                 "a face name after '" + wall + ".' (" +
+                                     (D == 2 ? "left, right, bottom, top" : "left, right, front, back, bottom, top") +
+                                     "), got '" + face + "'");
+        }
+        for (auto w : ctx.wallPatches)
+            if (w.name == wall) {
+                w.faceAxis = axis;
+                w.faceMax = maxSide;
                 patches_.push_back(w);
                 found = true;
             }

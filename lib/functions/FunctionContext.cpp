@@ -51,7 +51,9 @@ FunctionContext makeFunctionContext(const CaseSettings& s, const StateInfo& star
     if (auto it = start.strings.find("wallPatches"); it != start.strings.end()) {
         std::istringstream in(it->second);
         FunctionContext::WallPatch w;
-        while (in >> w.name >> w.first >> w.count) c.wallPatches.push_back(w);
+        while (in >> w.name >> w.first >> w.count >> w.boxMin[0] >> w.boxMin[1] >> w.boxMin[2] >> w.boxMax[0] >>
+               w.boxMax[1] >> w.boxMax[2])
+            c.wallPatches.push_back(w);
     }
     const char* axis[3] = {"X", "Y", "Z"};
     c.hasDomain = true;

@@ -29,10 +29,14 @@ struct FunctionContext {
     Vector3 domainMin{0, 0, 0}, domainMax{0, 0, 0};
     double startTime = 0;               // the time the run (or the post-processing) starts from
     ViscositySettings viscosity;        // for the viscous part of wall forces
-    // Wall patches (state string `wallPatches`): name and particle id range [first, first+count).
+    // Wall patches (state string `wallPatches`): name, particle id range [first, first+count)
+    // and the wall box's inner faces; face >= 0 selects one face of the box (forces' "tank.left").
     struct WallPatch {
         std::string name;
         long long first = 0, count = 0;
+        Vector3 boxMin{0, 0, 0}, boxMax{0, 0, 0};
+        int faceAxis = -1;        // -1: the whole wall entry
+        bool faceMax = false;     // the max side of faceAxis (right, back/top)
     };
     std::vector<WallPatch> wallPatches;
 };

@@ -84,9 +84,10 @@ sph_case_run(physics_stillWater2D physics ${T}/stillWater/stillWater2D system/co
 # 5 % below the first kernel layer under the surface, speeds under 2 % of sqrt(g H) (issue #2)
 sph_case_check(physics_stillWater2D_hydrostatic physics_stillWater2D physics
   $<TARGET_FILE:sphCheck> hydrostatic ${W}/physics_stillWater2D 5 1.0 0.05 0.02)
-# the settled tank (t = 5 s) carries the water's weight: forces on the walls within 2 % (issue #6)
+# the settled tank (t = 5 s): walls and floor carry the weight within 2 %, the side wall takes the
+# hydrostatic thrust within 3 % (issue #6)
 sph_case_check(physics_stillWater2D_tankForce physics_stillWater2D physics
-  ${S}/tankForces.sh ${W}/physics_stillWater2D 5 0.02)
+  ${S}/tankForces.sh ${W}/physics_stillWater2D 5)
 sph_case_check(physics_stillWater2D_inside physics_stillWater2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D 0 0 2 2)
 

@@ -7,6 +7,7 @@
 //   sphCheck inside CASE XMIN YMIN [ZMIN] XMAX YMAX [ZMAX]   fluid stays in the tank, all times
 //   sphCheck mass CASE                               total mass equal in every time folder
 //   sphCheck tankForce CASE TIME CSV TOL             forces.csv's vertical force vs the fluid weight
+//   sphCheck sideThrust CASE TIME CSV TOL            forces.csv's horizontal force vs rho0 g d^2 / 2
 //   sphCheck excluded CASE                           particles + excluded = initial count, ids agree
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
 #include "io/StateFile.h"
@@ -296,13 +297,8 @@ int excluded(const fs::path& caseDir) {
 
 // Forces on a settled tank: the vertical force in the last row of forces.csv (pressure +
 // viscous) against the weight of the fluid in the state at TIME.
-template <int D>
-int tankForce(const fs::path& caseDir, const std::string& time, const fs::path& csv, double tol) {
-    auto L = load<D>(caseDir / time / "state.h5");
-    double m = 0;
-    for (std::size_t i = 0; i < L.P.size(); ++i)
-        if (L.P.type[i] == 0) m += L.P.mass[i];
-    const double weight = m * 9.81;
+// Last data row of a forces.csv: Time, Fp(3), Fv(3), Mp(3), Mv(3).
+std::vector<double> lastForcesRow(const fs::path& csv) {
     std::ifstream in(csv);
     std::string line, last;
     while (std::getline(in, line))
@@ -311,6 +307,41 @@ int tankForce(const fs::path& caseDir, const std::string& time, const fs::path& 
     std::istringstream s(last);
     for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
     if (v.size() < 7) throw std::runtime_error("no data row in " + csv.string());
+    return v;
+}
+
+// Side wall of a settled 2-D tank: the horizontal force on the face against the hydrostatic
+// thrust rho0 g d^2 / 2 per unit width, d the depth the water's volume gives.
+int sideThrust(const fs::path& caseDir, const std::string& time, const fs::path& csv, double tol) {
+    auto L = load<2>(caseDir / time / "state.h5");
+    const double dp = attr(L.info, "dp"), rho0 = attr(L.info, "rho0");
+    double floor = 1e30, xmin = 1e30, xmax = -1e30, volume = 0;
+    for (std::size_t i = 0; i < L.P.size(); ++i) {
+        if (L.P.type[i] != 0) continue;
+        floor = std::min(floor, L.P.x[i][1] - 0.5 * dp);
+        xmin = std::min(xmin, L.P.x[i][0] - 0.5 * dp);
+        xmax = std::max(xmax, L.P.x[i][0] + 0.5 * dp);
+        volume += L.P.mass[i] / L.P.rho[i];
+    }
+    const double depth = volume / (xmax - xmin);
+    const double thrust = 0.5 * rho0 * 9.81 * depth * depth;
+    const auto v = lastForcesRow(csv);
+    const double horizontal = std::fabs(v[1] + v[4]);
+    const double err = (horizontal - thrust) / thrust;
+    std::printf("sideThrust: t = %s: horizontal force on the face %.6g N/m, rho0 g d^2/2 = %.6g N/m (d = %.4f m): "
+                "%+.3f %% (tolerance %.1f %%)\n",
+                time.c_str(), horizontal, thrust, depth, 100 * err, 100 * tol);
+    return std::fabs(err) <= tol ? 0 : 1;
+}
+
+template <int D>
+int tankForce(const fs::path& caseDir, const std::string& time, const fs::path& csv, double tol) {
+    auto L = load<D>(caseDir / time / "state.h5");
+    double m = 0;
+    for (std::size_t i = 0; i < L.P.size(); ++i)
+        if (L.P.type[i] == 0) m += L.P.mass[i];
+    const double weight = m * 9.81;
+    const auto v = lastForcesRow(csv);
     const double vertical = v[1 + (D - 1)] + v[4 + (D - 1)];  // Fp + Fv, vertical component
     const double err = (vertical + weight) / weight;
     std::printf("forces: t = %s: vertical force on the walls %.6g N, fluid weight %.6g N: %+.3f %% (tolerance %.1f %%)\n",
@@ -361,6 +392,7 @@ int main(int argc, char** argv) {
             return D == 2 ? inside<2>(argv[2], lo, hi) : inside<3>(argv[2], lo, hi);
         }
         if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
+        if (cmd == "sideThrust" && argc == 6) return sideThrust(argv[2], argv[3], argv[4], std::stod(argv[5]));
         if (cmd == "tankForce" && argc == 6)
             return dimensionOf(argv[2]) == 2 ? tankForce<2>(argv[2], argv[3], argv[4], std::stod(argv[5]))
                                              : tankForce<3>(argv[2], argv[3], argv[4], std::stod(argv[5]));

@@ -173,11 +173,17 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
     // Wall patches for the forces function object: each wall entry's particles are one
     // contiguous id range (walls first, in dictionary order): "name first count ...".
     {
+        // "name first count xmin ymin zmin xmax ymax zmax" per wall entry: the box's inner faces
+        // let the forces function object select one face ("tank.left").
         std::ostringstream patches;
+        patches.precision(17);
         std::int64_t first = 0;
+        std::size_t w = 0;
         for (const auto& e : r.entries) {
             if (!e.wall) continue;
-            patches << e.name << ' ' << first << ' ' << e.count << ' ';
+            const Box& b = cs.preProcess->walls[w++].box;
+            patches << e.name << ' ' << first << ' ' << e.count << ' ' << b.min[0] << ' ' << b.min[1] << ' '
+                    << b.min[2] << ' ' << b.max[0] << ' ' << b.max[1] << ' ' << b.max[2] << ' ';
             first += std::int64_t(e.count);
         }
         info.strings["wallPatches"] = patches.str();
