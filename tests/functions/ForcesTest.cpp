@@ -65,7 +65,9 @@ void checkTankAtRest(double dp) {
     // The tank and the water are mirror-symmetric about x = 0.5: no horizontal force and no
     // moment about the centre line, to round-off.
     EXPECT_LT(std::fabs(f.pressure[0]), 1e-9 * weight);
-    if (D == 2) EXPECT_LT(std::fabs(f.pressureMoment[2]), 1e-9 * weight);
+    if (D == 2) {
+        EXPECT_LT(std::fabs(f.pressureMoment[2]), 1e-9 * weight);
+    }
     // The lattice start carries most of the weight: not exactly all, because it is not in
     // exact discrete equilibrium (printed; the settled tank is checked by a case test).
     const double vertical = f.pressure[D - 1] + f.viscous[D - 1];
