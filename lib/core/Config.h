@@ -7,8 +7,6 @@
 #define SPH_HOST_DEVICE
 #endif
 
-#define SPH_INLINE inline
-
 namespace sph {
 
 // One floating-point type for the whole state. Double keeps long still-water runs

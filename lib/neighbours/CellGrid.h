@@ -105,14 +105,4 @@ private:
     std::vector<std::uint32_t> fill_;    // scratch: next free slot of each cell
 };
 
-// Applies perm (perm[k] = old index of new position k) to an array, using scratch storage.
-template <class T>
-void applyPermutation(std::vector<T>& a, const std::vector<std::uint32_t>& perm, std::vector<T>& scratch) {
-    scratch.resize(a.size());
-    const std::size_t n = a.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) scratch[k] = a[perm[k]];
-    a.swap(scratch);
-}
-
 } // namespace sph

@@ -58,7 +58,6 @@ Vec<D> toVec(const Vector3& a) {
 }
 
 struct WriteClock {
-    WriteControl control;
     double start, interval;
     // Index of the next write after time t (adjustableRunTime / runTime).
     double nextWriteTime(double t) const {
@@ -170,7 +169,7 @@ public:
         const double initialMass = solver_->mass();
         functions_->execute(time_, solver_->particles());
 
-        WriteClock wc{c.writeControl, c.startTime, c.writeInterval};
+        WriteClock wc{c.startTime, c.writeInterval};
         double nextWrite = wc.nextWriteTime(time_);
         const std::int64_t stepAtStart = step_;
         const double timeAtStart = time_;
