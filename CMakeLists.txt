@@ -35,11 +35,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 # VTK's XML reader checks what the suite writes (tests); the programs write VTP themselves.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+# CGAL 5.5 is header-only: surface files, AABB trees and slicing in lib/geometry .cpp files only.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
 if(SPH_ENABLE_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
 
 add_subdirectory(lib)
+target_link_libraries(sphGeometry PRIVATE CGAL::CGAL)   # CGAL headers never reach other targets
 if(SPH_BUILD_PROGRAMS)
   add_subdirectory(solvers/sphFoam)
   add_subdirectory(utilities/sphPreProcess)

@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(dir core kernels neighbours physics boundary adaptivity integration io geometry functions)
+foreach(dir core kernels neighbours physics boundary adaptivity bodies integration io geometry functions)
   file(GLOB src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(src)
     add_executable(test_${dir} ${src})

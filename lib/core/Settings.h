@@ -24,6 +24,21 @@ struct FunctionObjectSpec {
     std::vector<std::string> patches;           // forces
     Vector3 CofR{0, 0, 0};                      // forces
     int line = 0;                               // where it was defined, for later messages
+
+    // `reference`: measured data that sphPostProcess -plot overlays and compares with
+    // (docs/postprocessing.md). Column names are resolved against the file's header when the
+    // dictionary is read, so only numbers are kept. An empty file means no reference.
+    struct Reference {
+        std::string file;                       // as given: relative to the case, or absolute
+        int timeColumn = 0;                     // counted from 0
+        std::vector<int> columns;               // value columns, counted from 0
+        std::vector<std::string> labels;        // their names (header name, or "column N")
+        std::vector<int> series;                // per column: probe/location number; -1: none
+                                                // (list form: overlaid on the first panel)
+        std::string field;                      // quantity compared (p, U_x, hB, x, Fp_x, ...)
+        std::vector<double> window;             // error measures over [from, to]; empty: all
+        int line = 0;
+    } reference;
 };
 
 // Limits of the stability guard (docs/stability.md). Optional sub-dictionary
@@ -114,21 +129,48 @@ enum BoxFace : unsigned {
     faceZMin = 1u << 4, faceZMax = 1u << 5,
 };
 
-struct WallSpec {
-    std::string name;
-    std::string kind;                    // "box" (others arrive with the CGAL issue)
-    Box box;
-    unsigned openFaces = 0;              // BoxFace bits
+// The geometry of one walls / fluid / bodies entry (docs/preprocessing.md, "Geometry").
+// kind: box (walls: a tank, inner faces; fluid and bodies: a solid box) | solidBox (walls: an
+// obstacle) | stl | obj | off | sphere | circle | cylinder | polygon | polyline (walls only)
+// | fillBelow (fluid only).
+struct ShapeSpec {
+    std::string kind;
+    Box box;                             // box, solidBox
     std::string file;                    // stl/obj/off: path relative to the case
+    Vector3 centre{0, 0, 0};             // sphere, circle
+    double radius = 0;                   // sphere, circle, cylinder
+    Vector3 point1{0, 0, 0};             // cylinder axis end points
+    Vector3 point2{0, 0, 0};
+    std::vector<Vector3> points;         // polygon (closed), polyline (open): 2-D points
+    bool sliceGiven = false;             // 2-D cases: stl/obj/off cut at z = sliceZ
+    double sliceZ = 0;
+    // Transform of a surface file or primitive, applied in this order: x' = R (scale x) + translate,
+    // R the rotation by rotateAngle degrees about rotateAxis through the origin (right hand).
+    double scale = 1;
+    Vector3 translate{0, 0, 0};
+    Vector3 rotateAxis{0, 0, 1};
+    double rotateAngle = 0;
+};
+
+struct WallSpec : ShapeSpec {
+    std::string name;
+    unsigned openFaces = 0;              // BoxFace bits (box tanks)
     int line = 0;
 };
 
-struct FluidSpec {
+struct FluidSpec : ShapeSpec {
     std::string name;
-    std::string kind;                    // "box" | "fillBelow"
-    Box box;
     double level = 0;                    // fillBelow: free-surface height (last coordinate)
-    std::string file;
+    int line = 0;
+};
+
+enum class BodyMotion { floating, fixed, moving };
+
+// `bodies:` entries: a solid of particles (type 2) of the given density.
+struct BodySpec : ShapeSpec {
+    std::string name;
+    BodyMotion motion = BodyMotion::floating;
+    double density = 0;                  // required, kg/m^D
     int line = 0;
 };
 
@@ -138,6 +180,38 @@ struct PreProcessSettings {
     Box domain;                          // default: walls' bounding box grown by the support
     std::vector<WallSpec> walls;         // required
     std::vector<FluidSpec> fluids;       // required (`fluid:`)
+    std::vector<BodySpec> bodies;        // optional
+};
+
+
+// ------------------------------------------------------------- system/refinementDict
+// Variable resolution (docs/variable-resolution.md). Absent file or `enabled: false` = none.
+enum class RegionMotionType { none, linear, sinusoidal };
+
+struct RegionMotion {
+    RegionMotionType type = RegionMotionType::none;
+    Vector3 velocity{0, 0, 0};           // linear: displacement = velocity t
+    Vector3 amplitude{0, 0, 0};          // sinusoidal: displacement = amplitude [sin(2 pi f t + phase) - sin(phase)]
+    double frequency = 0;                //   f [Hz]
+    double phase = 0;                    //   [rad]
+};
+
+struct RefinementRegion {
+    std::string name;
+    std::string kind = "box";            // box (distanceTo, surfaces: not in this version)
+    Box box;
+    int level = 1;                       // 1..maxLevel
+    RegionMotion motion;
+    int line = 0;
+};
+
+struct RefinementSettings {
+    int maxLevel = 1;
+    std::vector<RefinementRegion> regions;
+    std::string stencil;                 // 2-D square | hexagonal; 3-D icosahedron | cube
+    double eps = 0;                      // 0 = the stencil's default (docs/variable-resolution.md)
+    double alpha = 0;
+    bool coalescing = true;
 };
 
 } // namespace sph

@@ -2,6 +2,7 @@
 // reader of the suite), so its messages look exactly like those of the case dictionaries.
 #include "functions/FunctionDictionary.h"
 
+#include "io/CaseDictionaries.h"
 #include "io/YamlDict.h"
 
 #include <algorithm>
@@ -20,39 +21,6 @@ void checkName(const YamlDict& d, const std::string& name) {
     for (char c : name)
         if (c == '/' || c == '\\' || std::isspace(static_cast<unsigned char>(c))) ok = false;
     if (!ok) d.fail(name, "expected a name without spaces or slashes (it names an output folder)");
-}
-
-ReferenceData readReference(YamlDict& f, const fs::path& caseDir) {
-    YamlDict r = f.subDict("reference");
-    ReferenceData ref;
-    const std::string file = r.requireString("file");
-    if (file.empty()) r.fail("file", "expected a data file path relative to the case");
-    ref.file = file;
-    const fs::path p = ref.file.is_absolute() ? ref.file : caseDir / ref.file;
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) r.fail("file", "expected an existing data file, '" + p.string() + "' not found");
-    if (r.has("columns")) {
-        const YAML::Node n = r.node("columns");
-        if (!n.IsSequence() || n.size() < 2)
-            r.fail("columns", "expected a list of at least two column numbers [time, value, ...], got " +
-                                  YamlDict::describeNode(n));
-        ref.columns.clear();
-        for (std::size_t i = 0; i < n.size(); ++i) {
-            const YAML::Node e = n[i];
-            int c = -1;
-            if (e.IsScalar()) {
-                const std::string s = e.Scalar();
-                if (!s.empty() && std::all_of(s.begin(), s.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }))
-                    c = std::stoi(s);
-            }
-            if (c < 0)
-                r.failAt(e, "columns", "item " + std::to_string(i + 1) + ": expected a column number >= 0, got " +
-                                           YamlDict::describeNode(e));
-            ref.columns.push_back(c);
-        }
-    }
-    r.finish();
-    return ref;
 }
 
 } // namespace
@@ -93,7 +61,7 @@ std::vector<FunctionDefinition> readFunctionDict(const fs::path& file, int dimen
             s.CofR = f.getVector("CofR", dimension, s.CofR);
         }
         s.sampleInterval = f.getNumber("sampleInterval", 0, Range::nonNegative());
-        if (f.has("reference")) def.reference = readReference(f, caseDir);
+        if (f.has("reference")) readFunctionReference(f, s, caseDir);
         else f.allow("reference");
         f.finish();
         out.push_back(std::move(def));

@@ -1,11 +1,10 @@
 #pragma once
 // sphPostProcess -dict FILE: function definitions outside controlDict, a YAML mapping
-//   NAME: {type: probes|waterHeight|surgeFront, ...same keys as controlDict functions...,
-//          reference: {file: constant/experiments/data.txt, columns: [0, 1]}}
+//   NAME: {type: probes|waterHeight|surgeFront|forces, ...same keys as controlDict functions...}
 // (a top-level `functions:` mapping, as in controlDict, is accepted as well). Validated like
 // controlDict: unknown keys, wrong types and bad values are errors naming file, line and key.
-// `reference` (optional) names measured data to overlay on the plots: file relative to the
-// case, columns = [time column, value column(s)] counted from 0 (default [0, 1]).
+// `reference` (optional, as in controlDict) names measured data to overlay on the plots; it is
+// read by io's readFunctionReference into FunctionObjectSpec::reference, for both.
 
 #include "core/Settings.h"
 
@@ -16,14 +15,8 @@
 
 namespace sph {
 
-struct ReferenceData {
-    std::filesystem::path file;         // as given (relative to the case, or absolute)
-    std::vector<int> columns{0, 1};
-};
-
 struct FunctionDefinition {
-    FunctionObjectSpec spec;
-    std::optional<ReferenceData> reference;
+    FunctionObjectSpec spec;            // spec.reference: the measured data, if any
 };
 
 std::vector<FunctionDefinition> readFunctionDict(const std::filesystem::path& file, int dimension,

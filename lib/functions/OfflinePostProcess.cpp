@@ -69,7 +69,7 @@ FunctionDefinition findFunction(const OfflineRequest& r) {
     std::string where;
     if (r.dictFile.empty()) {
         const CaseSettings cs = readCase(r.caseDir, true, false);
-        for (const auto& s : cs.control.functions) defs.push_back({s, std::nullopt});
+        for (const auto& s : cs.control.functions) defs.push_back({s});
         where = (r.caseDir / "system" / "controlDict").string();
     } else {
         const PhysicalProperties pp = readPhysicalProperties(r.caseDir / "constant" / "physicalProperties");

@@ -2,6 +2,8 @@
 
 #include "geometry/Lattice.h"
 #include "geometry/Region.h"
+#include "geometry/ShapeGeometry.h"
+#include "geometry/SolidWall.h"
 #include "geometry/WallGeometry.h"
 #include "kernels/KernelSupport.h"
 
@@ -99,20 +101,29 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     std::vector<std::unique_ptr<WallGeometry<D>>> walls;
     for (const WallSpec& w : pre.walls) {
         const std::string key = "walls." + w.name;
-        if (w.kind != "box")
-            throw InputError(pf, w.line, key,
-                             "a box wall: '" + w.kind +
-                                 "' walls (surfaces from constant/triSurface) are not available "
-                                 "yet in this version");
-        checkBox<D>(w.box, pf, w.line, key + ".box");
-        walls.push_back(std::make_unique<BoxWall<D>>(toVec<D>(w.box.min), toVec<D>(w.box.max),
-                                                     w.openFaces, tol));
+        if (w.kind == "box") {
+            checkBox<D>(w.box, pf, w.line, key + ".box");
+            walls.push_back(std::make_unique<BoxWall<D>>(toVec<D>(w.box.min), toVec<D>(w.box.max),
+                                                         w.openFaces, tol));
+            continue;
+        }
+        if (w.kind == "solidBox") checkBox<D>(w.box, pf, w.line, key + ".solidBox");
+        ShapeGeometry<D> g = buildShape<D>(w, dp, options.caseDir, {pf, w.line, key + "." + w.kind}, true);
+        r.notes.insert(r.notes.end(), g.notes.begin(), g.notes.end());
+        if constexpr (D == 2) {
+            if (g.openLine) {
+                walls.push_back(std::make_unique<OpenLineWall>(g.solid, dp, r.nLayers, tol));
+                continue;
+            }
+        }
+        walls.push_back(std::make_unique<SolidWall<D>>(g.solid, dp, tol));
     }
     // The lattice is anchored to the first wall (to the domain in a case without walls).
     Lattice<D> lattice{walls.empty() ? toVec<D>(pre.domain.min) : walls.front()->anchor(), dp};
     r.latticeOrigin = lattice.origin;
 
     for (const WallSpec& w : pre.walls) {
+        if (w.kind != "box") continue;
         const std::string key = "walls." + w.name + ".box";
         bool aligned = true;
         for (int k = 0; k < D; ++k) {
@@ -140,8 +151,10 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     for (std::size_t w = 0; w < walls.size(); ++w) {
         std::vector<Index<D>> local;
         walls[w]->generate(lattice, r.nLayers, local);
-        EntryCount e{pre.walls[w].name, true, pre.walls[w].kind, 0, 0, 0};
+        EntryCount e{pre.walls[w].name, true, false, pre.walls[w].kind, 0, 0, 0};
         for (const Index<D>& i : local) {
+            if (!keyFits<D>(i))
+                throw InputError(pf, 0, "dp", "a larger dp: the lattice would need more than 2^20 points along an axis");
             if (filled.emplace(latticeKey<D>(i), true).second) {
                 idx.push_back(i);
                 ++e.count;
@@ -151,17 +164,70 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     }
     r.nWall = idx.size();
 
+    // ---------------------------------------------------------------- bodies
+    // Filled before the fluid (so fluid never enters a body), stored after it.
+    std::vector<std::shared_ptr<const Solid<D>>> bodySolids;
+    std::vector<Index<D>> bodyIdx;
+    std::vector<std::size_t> bodyOf;   // entry index into pre.bodies of each body particle
+    std::vector<EntryCount> bodyEntries;
+    for (std::size_t b = 0; b < pre.bodies.size(); ++b) {
+        const BodySpec& bs = pre.bodies[b];
+        const std::string key = "bodies." + bs.name;
+        if (bs.kind == "box") checkBox<D>(bs.box, pf, bs.line, key + ".box");
+        ShapeGeometry<D> g = buildShape<D>(bs, dp, options.caseDir, {pf, bs.line, key + "." + bs.kind}, true);
+        r.notes.insert(r.notes.end(), g.notes.begin(), g.notes.end());
+        EntryCount e{bs.name, false, true, bs.kind, 0, 0, 0};
+        std::vector<Index<D>> local;
+        latticePointsIn<D>(lattice, g.solid->bounds(), 0, [&](const Vec<D>& x) { return g.solid->inside(x); }, local);
+        for (const Index<D>& i : local) {
+            if (!keyFits<D>(i))
+                throw InputError(pf, bs.line, key, "a body inside the lattice's range (2^20 points per axis)");
+            auto [it, inserted] = filled.emplace(latticeKey<D>(i), true);
+            if (!inserted) {
+                ++e.clipped;
+                continue;
+            }
+            bodyIdx.push_back(i);
+            bodyOf.push_back(b);
+            ++e.count;
+        }
+        if (e.count == 0)
+            r.warnings.push_back("body '" + bs.name + "' produced no particles (smaller than dp, or inside a wall)");
+        if (bs.motion == BodyMotion::moving)
+            r.warnings.push_back("body '" + bs.name + "' is of type moving, but prescribed motions are not "
+                                 "implemented in this version: it is built like a fixed body");
+        bodySolids.push_back(g.solid);
+        bodyEntries.push_back(e);
+    }
+
     // ---------------------------------------------------------------- fluid
     std::vector<const Region<D>*> sides;
     for (const auto& w : walls) sides.push_back(&w->fluidSide());
     const BoxRegion<D> domainRegion(toVec<D>(pre.domain.min), toVec<D>(pre.domain.max), tol);
     if (walls.empty()) sides.push_back(&domainRegion);   // fluid fills the domain
+    std::vector<std::unique_ptr<Region<D>>> bodyClear;
+    for (const auto& b : bodySolids) {
+        bodyClear.push_back(std::make_unique<ClearOfRegion<D>>(*b, dp / 2 - tol));
+        sides.push_back(bodyClear.back().get());
+    }
     const IntersectionRegion<D> container(sides);
-    const Bounds<D> containerBounds = container.bounds();
+    // Without a box tank (only solid walls, e.g. a shell tank from an STL) the walls' sides
+    // do not bound the fluid: it is then limited to the walls' particles' bounding box.
+    Bounds<D> containerBounds = container.bounds();
+    if (!containerBounds.bounded() && r.nWall > 0) {
+        Bounds<D> wb;
+        for (int k = 0; k < D; ++k) wb.min[k] = wb.max[k] = lattice.point(idx[0])[k];
+        for (std::size_t i = 0; i < r.nWall; ++i) {
+            const Vec<D> x = lattice.point(idx[i]);
+            for (int k = 0; k < D; ++k) wb.min[k] = std::min(wb.min[k], x[k]), wb.max[k] = std::max(wb.max[k], x[k]);
+        }
+        containerBounds = containerBounds.intersect(wb);
+    }
 
     for (const FluidSpec& f : pre.fluids) {
         const std::string key = "fluid." + f.name;
         std::unique_ptr<Region<D>> region;
+        std::shared_ptr<const Solid<D>> fluidSolid;   // kept alive for the region
         if (f.kind == "box") {
             checkBox<D>(f.box, pf, f.line, key + ".box");
             region = std::make_unique<BoxRegion<D>>(toVec<D>(f.box.min), toVec<D>(f.box.max), tol);
@@ -169,11 +235,13 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
             if (!std::isfinite(f.level)) throw InputError(pf, f.line, key + ".fillBelow", "a number");
             region = std::make_unique<BelowLevelRegion<D>>(D - 1, f.level, tol);
         } else {
-            throw InputError(pf, f.line, key,
-                             "box or fillBelow: '" + f.kind +
-                                 "' fluid regions are not available yet in this version");
+            ShapeGeometry<D> g = buildShape<D>(f, dp, options.caseDir, {pf, f.line, key + "." + f.kind}, true);
+            r.notes.insert(r.notes.end(), g.notes.begin(), g.notes.end());
+            if (g.openLine) throw InputError(pf, f.line, key, "a closed fluid region (a polyline is a wall line)");
+            fluidSolid = g.solid;
+            region = std::make_unique<InsideRegion<D>>(*fluidSolid);
         }
-        EntryCount e{f.name, false, f.kind, 0, 0, 0};
+        EntryCount e{f.name, false, false, f.kind, 0, 0, 0};
         // Loop over the region's lattice points that can lie in the container; a fluid box
         // reaching beyond it is reported as clipped.
         const Bounds<D> rb = region->bounds();
@@ -214,7 +282,7 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
                                  "inner region" +
                                  std::string(e.alreadyFilled ? " or was filled by earlier entries)"
                                                              : ")"));
-        else if (e.clipped > 0 || (f.kind == "box" && beyond))
+        else if ((e.clipped > 0 && f.kind != "fillBelow") || (f.kind == "box" && beyond))
             r.warnings.push_back("fluid '" + f.name +
                                  "': part of its box lies in a wall or outside the walls' inner "
                                  "region and was not filled");
@@ -224,7 +292,46 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     if (r.nFluid == 0)
         throw InputError(pf, 0, "fluid",
                          "fluid entries that produce particles: every fluid region lies outside "
-                         "the walls' inner region");
+                         "the walls' inner region (or entirely inside a wall or body)");
+    // Gaps narrower than the kernel support: along an axis, wall (or body) points on both
+    // sides of a fluid particle with fewer than supportRadius / dp fluid points between them.
+    // Such a gap cannot hold a full kernel support of fluid (docs/preprocessing.md).
+    {
+        const int m = int(std::ceil(r.supportRadius / dp - 1e-9));
+        std::size_t narrow = 0, example = 0;
+        auto solidAt = [&](Index<D> i) {
+            if (!keyFits<D>(i)) return false;
+            auto it = filled.find(latticeKey<D>(i));
+            return it != filled.end() && it->second;
+        };
+        for (std::size_t f = r.nWall; f < idx.size(); ++f) {
+            bool found = false;
+            for (int k = 0; k < D && !found; ++k) {
+                int lo = 0, hi = 0;
+                for (int j = 1; j <= m && !lo; ++j) {
+                    Index<D> q = idx[f];
+                    q[k] -= j;
+                    if (solidAt(q)) lo = j;
+                }
+                if (!lo) continue;
+                for (int j = 1; j <= m && !hi; ++j) {
+                    Index<D> q = idx[f];
+                    q[k] += j;
+                    if (solidAt(q)) hi = j;
+                }
+                found = hi && Real(lo + hi - 1) * dp < r.supportRadius - tol;
+            }
+            if (found && narrow++ == 0) example = f;
+        }
+        if (narrow > 0)
+            r.warnings.push_back(std::to_string(narrow) + " fluid particles lie in gaps narrower than the kernel "
+                                 "support (" + num(r.supportRadius) + ") between walls or bodies, the first at " +
+                                 str<D>(lattice.point(idx[example])) + ": refine dp or widen the gap");
+    }
+    r.entries.insert(r.entries.end(), bodyEntries.begin(), bodyEntries.end());
+    idx.insert(idx.end(), bodyIdx.begin(), bodyIdx.end());
+    r.nBody = bodyIdx.size();
+    const std::size_t fluidEnd = r.nWall + r.nFluid;
 
     // ---------------------------------------------------------------- hydrostatics
     Vec<D> g = toVec<D>(physics.gravity);
@@ -252,7 +359,7 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     std::unordered_map<std::uint64_t, Real> surface;   // column -> free-surface height
     Real minFluid = std::numeric_limits<Real>::infinity();
     Real maxSurface = -std::numeric_limits<Real>::infinity();
-    for (std::size_t i = r.nWall; i < n; ++i) {
+    for (std::size_t i = r.nWall; i < fluidEnd; ++i) {
         const Real s = height[i] + Real(0.5) * dp;
         auto [it, inserted] = surface.emplace(columnKey(idx[i]), s);
         if (!inserted) it->second = std::max(it->second, s);
@@ -279,13 +386,15 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     // Depth of every particle below the surface of its column; wall particles outside every
     // fluid column take the nearest column within nLayers columns (dry: depth 0).
     std::vector<Real> depth(n, 0);
-    for (std::size_t i = r.nWall; i < n; ++i) depth[i] = surface.at(columnKey(idx[i])) - height[i];
+    for (std::size_t i = r.nWall; i < fluidEnd; ++i) depth[i] = surface.at(columnKey(idx[i])) - height[i];
     Index<D> offLo, offHi;
     for (int k = 0; k < D; ++k) {
         offLo[k] = k == vert ? 0 : -r.nLayers;
         offHi[k] = k == vert ? 0 : r.nLayers;
     }
-    for (std::size_t i = 0; i < r.nWall; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == r.nWall) i = fluidEnd;   // walls and bodies
+        if (i >= n) break;
         Real s = -std::numeric_limits<Real>::infinity();
         if (auto it = surface.find(columnKey(idx[i])); it != surface.end()) {
             s = it->second;
@@ -320,11 +429,38 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
     r.p.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Real rho = gmag > 0 ? hydrostaticDensity(r.rho0, r.B, r.gamma, gmag, depth[i]) : r.rho0;
-        r.particles.push_back(x[i], Vec<D>::zero(), rho, rho * latticeVolume, r.h,
-                              i < r.nWall ? ParticleType::wall : ParticleType::fluid,
+        const bool body = i >= fluidEnd;
+        const Real mass = body ? pre.bodies[bodyOf[i - fluidEnd]].density * latticeVolume : rho * latticeVolume;
+        r.particles.push_back(x[i], Vec<D>::zero(), rho, mass, r.h,
+                              i < r.nWall ? ParticleType::wall : (body ? ParticleType::body : ParticleType::fluid),
                               std::int64_t(i), 0);
         r.p.push_back(taitPressure(rho, r.rho0, r.B, r.gamma));
     }
+
+    // ---------------------------------------------------------------- wall normals
+    // The nearest surface among the walls whose solid holds the particle (a tank's floor
+    // particle under an obstacle belongs to the tank's solid only).
+    r.boundary.id.resize(r.nWall);
+    r.boundary.normal.assign(r.nWall, Vec<D>::zero());
+    r.boundary.distance.assign(r.nWall, 0);
+    std::size_t orphans = 0;
+    for (std::size_t i = 0; i < r.nWall; ++i) {
+        r.boundary.id[i] = std::int64_t(i);
+        Real best = std::numeric_limits<Real>::infinity();
+        for (const auto& w : walls) {
+            Vec<D> nrm;
+            Real d = 0;
+            if (w->nearestSurface(x[i], nrm, d) && d < best) {
+                best = d;
+                r.boundary.normal[i] = nrm;
+                r.boundary.distance[i] = d;
+            }
+        }
+        if (!std::isfinite(best)) ++orphans;
+    }
+    if (orphans > 0)
+        r.warnings.push_back(std::to_string(orphans) +
+                             " wall particles lie in no wall's solid: their normal is 0");
 
     // ---------------------------------------------------------------- domain
     if (pre.domainGiven) {

@@ -7,17 +7,24 @@
 // - lattice spacing dp, points at origin + (i + 1/2) dp, origin = first wall's min corner;
 // - walls nLayers = ceil(supportRadiusOverH(kernel) * hOverDp) particles thick;
 // - walls win over fluid; a later fluid entry never fills a point filled before;
-// - particles ordered walls first, then fluid (entries in dictionary order), ids 0..n-1;
-// - mass = rho dp^D (initial density x lattice volume), h = hOverDp dp, v = 0, level 0;
+// - surface walls (files, primitives): lattice points inside the solid within nLayers dp of
+//   its surface; fluid stays at least dp/2 from every wall and body surface;
+// - bodies: every lattice point inside the body not taken by a wall (type 2);
+// - particles ordered walls first, then fluid, then bodies (entries in dictionary order),
+//   ids 0..n-1;
+// - mass = rho dp^D (initial density x lattice volume), bodies: body density x dp^D,
+//   h = hOverDp dp, v = 0, level 0;
 // - rho = rho0 (1 + rho0 g depth / B)^(1/gamma), B = c0^2 rho0 / gamma, so that the Tait
 //   pressure B((rho/rho0)^gamma - 1) equals rho0 g depth;
 // - c0: auto = coefSound sqrt(g Hfluid).
 
+#include "core/BoundaryParticleData.h"
 #include "core/InputError.h"
 #include "core/ParticleSet.h"
 #include "core/Settings.h"
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -27,12 +34,14 @@ namespace sph::geometry {
 struct BuildOptions {
     std::string preProcessFile = "system/preProcessDict";
     std::string physicalPropertiesFile = "constant/physicalProperties";
+    std::filesystem::path caseDir = ".";   // surface files are relative to it
 };
 
 struct EntryCount {
     std::string name;
     bool wall = false;          // wall or fluid entry
-    std::string kind;           // box | fillBelow | ...
+    bool body = false;          // a bodies entry (wall is false)
+    std::string kind;           // box | fillBelow | stl | sphere | ...
     std::size_t count = 0;      // particles this entry produced
     std::size_t alreadyFilled = 0;  // fluid: lattice points an earlier entry had filled
     std::size_t clipped = 0;        // fluid: points of its region in a wall or outside the tank
@@ -40,13 +49,18 @@ struct EntryCount {
 
 template <int D>
 struct InitialParticles {
-    ParticleSet<D> particles;          // walls first, then fluid
+    ParticleSet<D> particles;          // walls first, then fluid, then bodies
     std::vector<Real> p;               // Tait pressure of each particle
-    std::vector<EntryCount> entries;   // walls in order, then fluids in order
+    std::vector<EntryCount> entries;   // walls in order, then fluids, then bodies in order
     std::vector<std::string> warnings;
+    std::vector<std::string> notes;    // repairs made to the input (orientation), for the log
+    // Every wall particle (ids 0..nWall-1, in order): the normal and distance of the nearest
+    // wall surface (constant/boundaryParticles.h5, docs/preprocessing.md "Wall normals").
+    BoundaryParticleData<D> boundary;
 
     std::size_t nWall = 0;
     std::size_t nFluid = 0;
+    std::size_t nBody = 0;
     Real dp = 0;
     Real h = 0;
     Real supportRadius = 0;            // supportRadiusOverH * h

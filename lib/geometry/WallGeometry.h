@@ -24,6 +24,11 @@ public:
     virtual const Region<D>& fluidSide() const = 0;
     // The point the case lattice is anchored to when this is the first wall.
     virtual Vec<D> anchor() const = 0;
+    // The wall surface nearest to x, for a point x on this wall's solid side (a wall particle):
+    // the unit normal pointing from the solid into the fluid and the distance d >= 0 from x
+    // to that surface along the normal (x + d n lies on the surface's plane). Returns false
+    // when x is not in this wall's solid (another wall's particle away from this wall).
+    virtual bool nearestSurface(const Vec<D>& x, Vec<D>& normal, Real& distance) const = 0;
 };
 
 // Face bit of BoxFace (core/Settings.h) for axis k, side 0 = min, 1 = max.
@@ -55,7 +60,7 @@ template <int D>
 class BoxWall final : public WallGeometry<D> {
 public:
     BoxWall(const Vec<D>& min, const Vec<D>& max, unsigned openFaces, Real tol)
-        : min_(min), max_(max), open_(openFaces), inside_(min, max, tol) {}
+        : min_(min), max_(max), open_(openFaces), tol_(tol), inside_(min, max, tol) {}
 
     void generate(const Lattice<D>& lattice, int nLayers,
                   std::vector<Index<D>>& out) const override {
@@ -64,10 +69,30 @@ public:
     // Fluid may fill the inner box (also below an open face: never beyond the box).
     const Region<D>& fluidSide() const override { return inside_; }
     Vec<D> anchor() const override { return min_; }
+    // Box tanks: the inner face whose plane is nearest among the faces x lies beyond (a
+    // particle beside one face has one candidate; a corner or edge particle has two or three);
+    // distances equal within the lattice tolerance go to the lowest axis, then the min face. The normal is that face's
+    // inward normal (+e_k on the min face, -e_k on the max face), the distance the distance
+    // to its plane (docs/preprocessing.md, "Wall normals").
+    bool nearestSurface(const Vec<D>& x, Vec<D>& normal, Real& distance) const override {
+        int best = -1, side = 0;
+        Real d = 0;
+        for (int k = 0; k < D; ++k) {
+            const Real below = min_[k] - x[k], above = x[k] - max_[k];
+            if (below >= 0 && (best < 0 || below < d - tol_)) best = k, side = 0, d = below;
+            if (above >= 0 && (best < 0 || above < d - tol_)) best = k, side = 1, d = above;
+        }
+        if (best < 0) return false;
+        normal = Vec<D>::zero();
+        normal[best] = side == 0 ? Real(1) : Real(-1);
+        distance = d;
+        return true;
+    }
 
 private:
     Vec<D> min_, max_;
     unsigned open_;
+    Real tol_;
     BoxRegion<D> inside_;
 };
 

@@ -1,5 +1,7 @@
 #include "integration/FluidSolver.h"
 
+#include "physics/ForceModelVariableH.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -152,7 +154,18 @@ void FluidSolver<D>::updatePressure() {
 template <int D>
 void FluidSolver<D>::evaluate() {
     updatePressure();
-    model_->evaluate(ForceInput<D>{P_, p_, c_, grid_, prm_}, f_);
+    model_->evaluate(ForceInput<D>{P_, p_, c_, grid_, prm_, lust_ ? &lust_->input(P_.size()) : nullptr}, f_);
+}
+
+template <int D>
+void FluidSolver<D>::setLustWalls(const BoundaryParticleData<D>& walls, Real dp) {
+    lust_ = std::make_unique<LustBoundary<D>>();
+    lust_->build(P_, walls, dp, model_->support(), prm_, domain_.lo, domain_.hi);
+}
+
+template <int D>
+std::vector<Vec<D>> FluidSolver<D>::lustWallParticleForces() const {
+    return lust_ ? lust_->wallParticleForces(P_, grid_) : std::vector<Vec<D>>{};
 }
 
 template <int D>
@@ -175,7 +188,8 @@ Real FluidSolver<D>::prepareStep() {
     const Real dtF = f_.maxAcc > 0 ? std::sqrt(h / f_.maxAcc) : inf;
     const Real dtCv = h / (f_.maxSound + f_.maxMu);
     Real dt = maxCo_ * std::min(dtF, dtCv);
-    if (laminar_) dt = std::min(dt, Real(0.125) * h * h / prm_.nu);
+    const Real hNu = adapter_ ? hMin_ : h;   // variable resolution: the smallest particle's limit
+    if (laminar_) dt = std::min(dt, Real(0.125) * hNu * hNu / prm_.nu);
     return dt;
 }
 
@@ -268,6 +282,51 @@ void FluidSolver<D>::advanceVerlet(Real dt) {
             P_.rho[i] = std::max(rhoNew, rhoRef);
         }
     }
+}
+
+template <int D>
+void FluidSolver<D>::enableRefinement(const RefinementSettings& settings, const Schemes& schemes,
+                                      const ViscositySettings& viscosity, Real baseMass) {
+    if (lust_) throw std::logic_error("FluidSolver: variable resolution runs with DBC walls only");
+    model_ = makeVariableHForceModel<D>(schemes, viscosity, prm_);
+    if (!model_) throw std::logic_error("FluidSolver: no variable-h force model for these schemes");
+    adapter_ = std::make_unique<ResolutionAdapter<D>>(settings, schemes.kernel, prm_.h, model_->support(), baseMass);
+    gridH_ = 0;
+    sizeGridForLargestH();
+}
+
+// The cells cover the largest support in the set (ForceEvaluationVariableH.h); a grid sized for
+// a larger h than needed only costs candidate tests, so it is rebuilt when the largest h grows
+// or falls below 80 % of the h it was built for.
+template <int D>
+void FluidSolver<D>::sizeGridForLargestH() {
+    Real hMax = prm_.h, hMin = prm_.h;
+    for (Real h : P_.h) {
+        hMax = std::max(hMax, h);
+        hMin = std::min(hMin, h);
+    }
+    hMin_ = hMin;
+    if (hMax > gridH_ || hMax < Real(0.8) * gridH_) {
+        gridH_ = hMax;
+        grid_.setup(domain_.lo, domain_.hi, model_->support() * (hMax / prm_.h) + skin_, 2);
+    }
+}
+
+template <int D>
+AdaptCounts FluidSolver<D>::adapt(Real t) {
+    if (!adapter_) return {};
+    const auto t0 = Clock::now();
+    const AdaptCounts c = adapter_->adapt(P_, t, excluded_);
+    if (c.splits + c.merges > 0) {
+        // Verlet's t^(n-1) state has no value for new particles: the next Verlet step starts
+        // the leapfrog again from the current state (advanceVerlet does so when sizes differ).
+        vPrev_.clear();
+        rhoPrev_.clear();
+        xStart_.clear();   // no step to restore across a change of the particle set
+        sizeGridForLargestH();
+    }
+    t_.adaptivity += seconds(t0, Clock::now());
+    return c;
 }
 
 template <int D>

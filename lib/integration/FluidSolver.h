@@ -2,9 +2,13 @@
 // One WCSPH time step, in the order of the algorithm:
 //   prepareStep(): exclude particles that left the domain, sort by cell (the one neighbour
 //                  search of the step), equation of state, forces at t^n, allowed deltaT;
-//   advance(dt):   the time scheme (symplectic predictor-corrector, or Verlet).
+//   advance(dt):   the time scheme (symplectic predictor-corrector, or Verlet);
+//   adapt(t):      variable resolution only: split and coalesce (adaptivity/ResolutionAdapter.h).
 // The solver owns the particles and the scratch arrays; it knows no file format.
 
+#include "adaptivity/ResolutionAdapter.h"
+#include "boundary/LustBoundary.h"
+#include "core/BoundaryParticleData.h"
 #include "core/ParticleSet.h"
 #include "core/Settings.h"
 #include "neighbours/CellGrid.h"
@@ -22,6 +26,7 @@ struct StepTimings {
     double neighbours = 0;     // exclusion, cell sort and reorder [s]
     double interactions = 0;   // equation of state and pair loops [s]
     double integration = 0;    // time scheme updates and guard checks [s]
+    double adaptivity = 0;     // splitting and coalescing [s] (variable resolution only)
 };
 
 template <int D>
@@ -67,6 +72,25 @@ public:
     std::vector<Real>& verletPreviousDensity() { return rhoPrev_; }
     std::int64_t& verletStepCounter() { return verletCounter_; }
 
+    // boundary: lust: the wall particles' normals and distances (constant/boundaryParticles.h5)
+    // and the lattice spacing build the signed-distance grid and the stencil; call once before
+    // the first prepareStep. DBC cases never call it and carry nothing of LUST.
+    void setLustWalls(const BoundaryParticleData<D>& walls, Real dp);
+    const LustBoundary<D>* lust() const { return lust_.get(); }   // null unless boundary: lust
+    // LUST only: force of the fluid on each wall particle's share of the wall, by wall id
+    // (boundary/LustBoundary.h); empty for DBC.
+    std::vector<Vec<D>> lustWallParticleForces() const;
+
+    // Variable resolution (system/refinementDict): switches to the variable-h force model
+    // (physics/ForceEvaluationVariableH.h) and builds the adapt step; call once, before the first
+    // prepareStep. baseMass: the nominal mass of a level-0 particle. A uniform case never calls it.
+    void enableRefinement(const RefinementSettings& settings, const Schemes& schemes, const ViscositySettings& viscosity,
+                          Real baseMass);
+    // Splits and coalesces at time t (after advance); nothing without enableRefinement. The
+    // particle order changes; the next prepareStep re-sorts.
+    AdaptCounts adapt(Real t);
+    const ResolutionAdapter<D>* adapter() const { return adapter_.get(); }
+
     const StepTimings& timings() const { return t_; }
     Real mass() const;                                          // total mass, for conservation checks
 
@@ -111,6 +135,11 @@ private:
     std::vector<std::int64_t> scratchId_;
     std::vector<std::int8_t> scratchLevel_;
     StepTimings t_;
+    std::unique_ptr<LustBoundary<D>> lust_;   // boundary: lust only
+    std::unique_ptr<ResolutionAdapter<D>> adapter_;   // variable resolution only
+    Real gridH_ = 0;                     // the h the cell grid is sized for (the largest h)
+    Real hMin_ = 0;                      // the smallest h (laminar time-step limit)
+    void sizeGridForLargestH();
 };
 
 } // namespace sph

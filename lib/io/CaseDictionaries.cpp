@@ -3,11 +3,14 @@
 
 #include "io/CaseDictionaries.h"
 
+#include "io/RefinementDictionary.h"
 #include "io/YamlDict.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -184,20 +187,21 @@ ControlSettings readControlDict(const fs::path& file, int dimension) {
         static const std::vector<std::string> types = {"probes", "waterHeight", "surgeFront", "forces"};
         s.type = types[f.choiceIndex("type", types, std::nullopt)];
         if (s.type == "probes") {
-            f.onlyKeys({"type", "fields", "probeLocations", "sampleInterval"});
+            f.onlyKeys({"type", "fields", "probeLocations", "sampleInterval", "reference"});
             s.fields = f.requireStringList("fields", {"p", "U", "rho", "h", "level"});
             s.locations = f.requireVectorList("probeLocations", dimension);
         } else if (s.type == "waterHeight") {
-            f.onlyKeys({"type", "locations", "sampleInterval"});
+            f.onlyKeys({"type", "locations", "sampleInterval", "reference"});
             s.locations = f.requireVectorList("locations", dimension);
         } else if (s.type == "surgeFront") {
-            f.onlyKeys({"type", "sampleInterval"});
+            f.onlyKeys({"type", "sampleInterval", "reference"});
         } else {
-            f.onlyKeys({"type", "patches", "CofR", "sampleInterval"});
+            f.onlyKeys({"type", "patches", "CofR", "sampleInterval", "reference"});
             s.patches = f.requireStringList("patches");
             s.CofR = f.getVector("CofR", dimension, s.CofR);
         }
         s.sampleInterval = f.getNumber("sampleInterval", 0, Range::nonNegative());
+        if (f.has("reference")) readFunctionReference(f, s, caseDirOf(file));
         f.finish();
         c.functions.push_back(std::move(s));
     }
@@ -273,11 +277,11 @@ Schemes readSchemes(const fs::path& file) {
                                             {"lust", BoundaryType::lust},
                                             {"integral", BoundaryType::integral}},
                                            s.boundary);
-    // LUST and INTEGRAL are names of the contract (DESIGN.md) that this version does not
-    // implement yet: refuse them rather than silently run DBC.
-    if (s.boundary != BoundaryType::dbc)
+    // INTEGRAL is a name of the contract (DESIGN.md) that the solver does not implement yet:
+    // refuse it rather than silently run DBC. (lust: docs/boundary-conditions.md.)
+    if (s.boundary == BoundaryType::integral)
         d.fail("boundary", "'" + toString(s.boundary) +
-                               "' is not implemented in this version of sphSuite (only dbc is); use boundary: dbc");
+                               "' is not implemented in this version of sphSuite (dbc and lust are); use boundary: dbc or lust");
     const std::vector<std::pair<std::string, DensityDiffusionType>> dd = {
         {"none", DensityDiffusionType::none},
         {"molteni", DensityDiffusionType::molteni},
@@ -307,6 +311,92 @@ Schemes readSchemes(const fs::path& file) {
 }
 
 // =================================================================== preProcessDict
+namespace {
+
+// Keys of a geometry entry besides the geometry itself (docs/preprocessing.md).
+const std::vector<std::string> transformKeys = {"scale", "translate", "rotate", "slice"};
+
+// Reads the geometry of one entry (exactly one of `allowed`) and its transform into s.
+// Primitives only exist in their dimension: sphere / cylinder are 3-D, circle / polygon /
+// polyline 2-D; a surface file in a 2-D case is cut at `slice: {z: ...}` (default z = 0).
+void readShape(YamlDict& parent, const std::string& name, YamlDict& e,
+               const std::vector<std::string>& allowed, int dimension, const fs::path& caseDir,
+               ShapeSpec& s) {
+    const std::string g = oneGeometry(parent, name, e, allowed);
+    s.kind = g;
+    auto only = [&](int dim) {
+        if (dimension != dim)
+            e.fail(g, "'" + g + "' is a " + std::to_string(dim) + "-D geometry; this is a " +
+                          std::to_string(dimension) + "-D case (" +
+                          (dimension == 2 ? "use circle, polygon, polyline or a file with slice"
+                                          : "use sphere, cylinder, box or a surface file") +
+                          ")");
+    };
+    if (g == "box" || g == "solidBox") {
+        s.box = e.requireBox(g, dimension);
+    } else if (g == "stl" || g == "obj" || g == "off") {
+        s.file = surfaceFile(e, g, caseDir);
+        if (e.has("slice")) {
+            if (dimension != 2) e.fail("slice", "'slice' cuts a surface for a 2-D case; this case is 3-D");
+            YamlDict sl = e.subDict("slice");
+            s.sliceGiven = true;
+            s.sliceZ = sl.requireNumber("z");
+            sl.finish();
+        } else if (dimension == 2) {
+            s.sliceGiven = true;   // 2-D: the surface's cut with the plane z = 0 unless told
+            s.sliceZ = 0;
+        }
+    } else if (g == "sphere" || g == "circle") {
+        only(g == "sphere" ? 3 : 2);
+        YamlDict c = e.subDict(g);
+        s.centre = c.requireVector("centre", dimension);
+        s.radius = c.requireNumber("radius", Range::positive());
+        c.finish();
+    } else if (g == "cylinder") {
+        only(3);
+        YamlDict c = e.subDict(g);
+        s.point1 = c.requireVector("point1", 3);
+        s.point2 = c.requireVector("point2", 3);
+        s.radius = c.requireNumber("radius", Range::positive());
+        c.finish();
+        if (s.point1 == s.point2) e.fail(g, "point1 and point2 at different places (the cylinder's axis)");
+    } else if (g == "polygon" || g == "polyline") {
+        only(2);
+        s.points = e.requireVectorList(g, 2);
+        const std::size_t need = g == "polygon" ? 3 : 2;
+        if (s.points.size() < need)
+            e.fail(g, "at least " + std::to_string(need) + " points for a " + g + ", got " +
+                          std::to_string(s.points.size()));
+        if (g == "polygon" && s.points.size() > 3 && s.points.front() == s.points.back())
+            s.points.pop_back();   // a repeated first point is accepted: the polygon is closed anyway
+    }
+    // Transforms: only for geometry that is not an axis-aligned box of inner faces.
+    const bool transformable = g != "box" && g != "solidBox" && g != "fillBelow";
+    for (const char* k : {"scale", "translate", "rotate"})
+        if (e.has(k) && !transformable)
+            e.fail(k, "'" + std::string(k) + "' applies to surface files and primitives, not to '" + g +
+                          "' (give the box's corners directly)");
+    if (!transformable) return;
+    s.scale = e.getNumber("scale", 1, Range::positive());
+    s.translate = e.getVector("translate", dimension, {0, 0, 0});
+    if (e.has("rotate")) {
+        YamlDict r = e.subDict("rotate");
+        if (dimension == 3) {
+            s.rotateAxis = r.requireVector("axis", 3);
+            if (s.rotateAxis == Vector3{0, 0, 0}) r.fail("axis", "expected a non-zero axis vector");
+        } else {
+            s.rotateAxis = r.getVector("axis", 3, {0, 0, 1});
+            if (s.rotateAxis[0] != 0 || s.rotateAxis[1] != 0 || s.rotateAxis[2] == 0)
+                r.fail("axis", "2-D rotations turn about z: leave 'axis' out (or give [0, 0, 1])");
+            s.rotateAxis = {0, 0, s.rotateAxis[2] > 0 ? 1.0 : -1.0};
+        }
+        s.rotateAngle = r.requireNumber("angle");
+        r.finish();
+    }
+}
+
+} // namespace
+
 PreProcessSettings readPreProcessDict(const fs::path& file, int dimension) {
     checkDimension(dimension, "readPreProcessDict");
     YamlDict d = YamlDict::load(file);
@@ -321,7 +411,6 @@ PreProcessSettings readPreProcessDict(const fs::path& file, int dimension) {
         d.fail(key, what + " not supported yet: this version of sphSuite does not implement '" +
                         key + "' (remove the entries or leave '" + key + "' empty)");
     };
-    unsupported("bodies", "floating and moving bodies are");
     unsupported("motions", "prescribed motions are");
 
     PreProcessSettings s;
@@ -331,18 +420,34 @@ PreProcessSettings readPreProcessDict(const fs::path& file, int dimension) {
         s.domainGiven = true;
     }
 
-    YamlDict walls = entries(d, "walls", true, "wall name -> {box: {min, max}, open: ...} or {stl: file}");
+    const std::vector<std::string> solids =
+        dimension == 3 ? std::vector<std::string>{"stl", "obj", "off", "sphere", "cylinder"}
+                       : std::vector<std::string>{"stl", "obj", "off", "circle", "polygon"};
+    auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+    };
+    // Every primitive name is accepted by oneGeometry so that a 3-D primitive in a 2-D case
+    // gets its own message ("'sphere' is a 3-D geometry").
+    const std::vector<std::string> primitives = {"sphere", "circle", "cylinder", "polygon"};
+    auto keysOf = [&](std::vector<std::string> geometry) {
+        for (const auto& k : transformKeys) geometry.push_back(k);
+        return geometry;
+    };
+
+    YamlDict walls = entries(d, "walls", true,
+                             "wall name -> {box: {min, max}, open: ...}, {solidBox: ...}, {stl: file}, ...");
+    const std::vector<std::string> wallGeometry =
+        with({"box", "solidBox", "stl", "obj", "off", "polyline"}, primitives);
     for (const auto& name : walls.keys()) {
         checkEntryName(walls, name);
         YamlDict w = walls.subDict(name);
-        w.onlyKeys({"box", "open", "stl", "obj", "off"});
+        w.onlyKeys(with(keysOf(wallGeometry), {"open"}));
         WallSpec spec;
         spec.name = name;
         spec.line = walls.lineOf(name);
-        const std::string g = oneGeometry(walls, name, w, {"box", "stl", "obj", "off"});
-        if (g == "box") {
-            spec.kind = "box";
-            spec.box = w.requireBox("box", dimension);
+        readShape(walls, name, w, wallGeometry, dimension, caseDir, spec);
+        if (spec.kind == "box") {
             if (w.has("open")) {
                 if (w.isSequence("open") && w.node("open").size() == 0) {
                     spec.openFaces = 0;
@@ -365,11 +470,8 @@ PreProcessSettings readPreProcessDict(const fs::path& file, int dimension) {
                         spec.openFaces |= faceBits(f, dimension);
                 }
             }
-        } else {
-            if (w.has("open"))
-                w.fail("open", "'open' is only valid with a box wall, not with '" + g + "'");
-            spec.kind = "stl";   // any surface file; the format follows the file's extension
-            spec.file = surfaceFile(w, g, caseDir);
+        } else if (w.has("open")) {
+            w.fail("open", "'open' is only valid with a box wall (a tank), not with '" + spec.kind + "'");
         }
         w.finish();
         s.walls.push_back(std::move(spec));
@@ -379,29 +481,51 @@ PreProcessSettings readPreProcessDict(const fs::path& file, int dimension) {
         d.fail("walls", "expected at least one wall (or give 'domain' for a case without walls)");
 
     YamlDict fluid = entries(d, "fluid", true, "region name -> {box: {min, max}} or {fillBelow: level} or {stl: file}");
+    const std::vector<std::string> fluidGeometry = with({"box", "fillBelow", "stl", "obj", "off"}, primitives);
     for (const auto& name : fluid.keys()) {
         checkEntryName(fluid, name);
         YamlDict f = fluid.subDict(name);
-        f.onlyKeys({"box", "fillBelow", "stl", "obj", "off"});
+        f.onlyKeys(keysOf(fluidGeometry));
         FluidSpec spec;
         spec.name = name;
         spec.line = fluid.lineOf(name);
-        const std::string g = oneGeometry(fluid, name, f, {"box", "fillBelow", "stl", "obj", "off"});
-        if (g == "box") {
-            spec.kind = "box";
-            spec.box = f.requireBox("box", dimension);
-        } else if (g == "fillBelow") {
+        if (f.has("fillBelow") && oneGeometry(fluid, name, f, fluidGeometry) == "fillBelow") {
             spec.kind = "fillBelow";
             spec.level = f.requireNumber("fillBelow");
+            for (const auto& k : transformKeys)
+                if (f.has(k)) f.fail(k, "'" + k + "' does not apply to fillBelow");
         } else {
-            spec.kind = "stl";
-            spec.file = surfaceFile(f, g, caseDir);
+            readShape(fluid, name, f, fluidGeometry, dimension, caseDir, spec);
         }
         f.finish();
         s.fluids.push_back(std::move(spec));
     }
     fluid.finish();
     if (s.fluids.empty()) d.fail("fluid", "expected at least one fluid region");
+
+    YamlDict bodies = entries(d, "bodies", false,
+                              "body name -> {type: floating|fixed|moving, density, <geometry>}");
+    const std::vector<std::string> bodyGeometry = with({"box", "stl", "obj", "off"}, primitives);
+    for (const auto& name : bodies.keys()) {
+        checkEntryName(bodies, name);
+        YamlDict b = bodies.subDict(name);
+        b.onlyKeys(with(keysOf(bodyGeometry), {"type", "density"}));
+        BodySpec spec;
+        spec.name = name;
+        spec.line = bodies.lineOf(name);
+        spec.motion = b.requireChoice<BodyMotion>("type", {{"floating", BodyMotion::floating},
+                                                           {"fixed", BodyMotion::fixed},
+                                                           {"moving", BodyMotion::moving}});
+        spec.density = b.requireNumber("density", Range::positive());
+        readShape(bodies, name, b, bodyGeometry, dimension, caseDir, spec);
+        b.finish();
+        s.bodies.push_back(std::move(spec));
+    }
+    bodies.finish();
+    for (const auto& w : s.walls)
+        for (const auto& b : s.bodies)
+            if (w.name == b.name)
+                d.fail("bodies", "body '" + b.name + "' has the name of a wall (names label patches: make them unique)");
     d.finish();
     return s;
 }
@@ -419,14 +543,20 @@ CaseSettings readCase(const fs::path& caseDir, bool withControl, bool withPrePro
     if (withControl) c.control = readControlDict(caseDir / "system" / "controlDict", dim);
     c.schemes = readSchemes(caseDir / "system" / "sphSchemes");
     if (withPreProcess) c.preProcess = readPreProcessDict(caseDir / "system" / "preProcessDict", dim);
-    // Variable resolution (system/refinementDict) is not implemented yet: a case that asks
-    // for it is refused; an absent file or `enabled: false` means uniform resolution.
+    // Variable resolution (io/RefinementDictionary.h): an absent file or `enabled: false` means
+    // uniform resolution. The splitting masses are tabulated for the Wendland C2 kernel and the
+    // variable-h loop has DBC walls only, so other choices are refused here, naming the file.
     const fs::path refinement = caseDir / "system" / "refinementDict";
     if (fs::exists(refinement, ec)) {
-        YamlDict r = YamlDict::load(refinement);
-        if (r.getBool("enabled", true))
-            r.fail("enabled", "variable resolution is not implemented in this version of sphSuite: "
-                              "set enabled: false or remove system/refinementDict");
+        c.refinement = readRefinementDict(refinement, dim);
+        if (c.refinement && c.schemes.kernel != KernelType::wendlandC2)
+            throw InputError(refinement.string(), 1, "enabled",
+                             "variable resolution needs kernel: wendlandC2 in system/sphSchemes (the splitting "
+                             "masses are tabulated for it), got " + toString(c.schemes.kernel));
+        if (c.refinement && c.schemes.boundary != BoundaryType::dbc)
+            throw InputError(refinement.string(), 1, "enabled",
+                             "variable resolution runs with boundary: dbc only in this version, got boundary: " +
+                                 toString(c.schemes.boundary) + " in system/sphSchemes");
     }
     return c;
 }
@@ -478,6 +608,28 @@ std::string faces(unsigned bits, int dim) {
 }
 
 } // namespace
+
+// One geometry entry of preProcessDict as the log shows it ("{sphere: {centre: .., radius: ..}, scale: 2}").
+static std::string shapeText(const ShapeSpec& s, int dim) {
+    std::string t;
+    if (s.kind == "box" || s.kind == "solidBox") t = "{" + s.kind + ": " + box(s.box, dim);
+    else if (s.kind == "sphere" || s.kind == "circle")
+        t = "{" + s.kind + ": {centre: " + formatVector(s.centre, dim) + ", radius: " + formatNumber(s.radius) + "}";
+    else if (s.kind == "cylinder")
+        t = "{cylinder: {point1: " + formatVector(s.point1, 3) + ", point2: " + formatVector(s.point2, 3) +
+            ", radius: " + formatNumber(s.radius) + "}";
+    else if (s.kind == "polygon" || s.kind == "polyline")
+        t = "{" + s.kind + ": " + std::to_string(s.points.size()) + " points";
+    else {
+        t = "{" + s.kind + ": " + s.file;
+        if (s.sliceGiven) t += ", slice: {z: " + formatNumber(s.sliceZ) + "}";
+    }
+    if (s.scale != 1) t += ", scale: " + formatNumber(s.scale);
+    if (s.translate != Vector3{0, 0, 0}) t += ", translate: " + formatVector(s.translate, dim);
+    if (s.rotateAngle != 0)
+        t += ", rotate: {axis: " + formatVector(s.rotateAxis, 3) + ", angle: " + formatNumber(s.rotateAngle) + "}";
+    return t + "}";
+}
 
 std::string describe(const CaseSettings& cs) {
     Lines L;
@@ -548,6 +700,7 @@ std::string describe(const CaseSettings& cs) {
                     ;
                 else
                     s += ", patches: " + list(f.patches) + ", CofR: " + formatVector(f.CofR, dim);
+                if (!f.reference.file.empty()) s += ", reference: " + f.reference.file;
                 s += ", sampleInterval: " + formatNumber(f.sampleInterval) + "}";
                 L.key(f.name, s, false, 8);
             }
@@ -581,19 +734,254 @@ std::string describe(const CaseSettings& cs) {
                 L.key(w.name, "{box: " + box(w.box, dim) + ", open: " + faces(w.openFaces, dim) + "}",
                       false, 8);
             else
-                L.key(w.name, "{surface: " + w.file + "}", false, 8);
+                L.key(w.name, shapeText(w, dim), false, 8);
         }
         L.key("fluid", std::to_string(pp.fluids.size()));
         for (const auto& f : pp.fluids) {
-            if (f.kind == "box")
-                L.key(f.name, "{box: " + box(f.box, dim) + "}", false, 8);
-            else if (f.kind == "fillBelow")
+            if (f.kind == "fillBelow")
                 L.key(f.name, "{fillBelow: " + formatNumber(f.level) + "}", false, 8);
             else
-                L.key(f.name, "{surface: " + f.file + "}", false, 8);
+                L.key(f.name, shapeText(f, dim), false, 8);
+        }
+        if (!pp.bodies.empty()) {
+            L.key("bodies", std::to_string(pp.bodies.size()));
+            for (const auto& b : pp.bodies) {
+                const char* motion = b.motion == BodyMotion::floating ? "floating"
+                                     : b.motion == BodyMotion::fixed  ? "fixed"
+                                                                      : "moving";
+                L.key(b.name, std::string("{type: ") + motion + ", density: " + formatNumber(b.density) +
+                                  ", " + shapeText(b, dim).substr(1), false, 8);
+            }
         }
     }
     return L.out.str();
+}
+
+} // namespace sph
+
+// ========================================================= reference of a function object
+// `reference` (measured data for sphPostProcess -plot, docs/postprocessing.md). The data file is
+// opened here so that a column name that is not in it is found when the dictionary is read,
+// not after the run.
+namespace sph {
+
+namespace {
+
+// Messages are appended piece by piece: "literal" + std::string&& trips GCC 12's -Wrestrict
+// false positive (see core/InputError.h).
+template <class... A>
+std::string str(const A&... a) {
+    std::string s;
+    ((s += a), ...);
+    return s;
+}
+
+// Fields of one line of a data file: comma-separated if it has a comma, else semicolon-, else
+// whitespace-separated (the plotting script reads the numbers the same way).
+std::vector<std::string> dataFields(const std::string& line) {
+    const char sep = line.find(',') != std::string::npos ? ',' : line.find(';') != std::string::npos ? ';' : ' ';
+    std::vector<std::string> out;
+    std::string cur;
+    auto flush = [&]() {
+        const auto b = cur.find_first_not_of(" \t\r");
+        const auto e = cur.find_last_not_of(" \t\r");
+        if (b != std::string::npos) out.push_back(cur.substr(b, e - b + 1));
+        else if (sep != ' ') out.emplace_back();
+        cur.clear();
+    };
+    for (char c : line) {
+        if (c == sep || (sep == ' ' && c == '\t')) flush();
+        else cur += c;
+    }
+    flush();
+    return out;
+}
+
+bool numericRow(const std::vector<std::string>& f) {
+    if (f.empty()) return false;
+    for (const auto& v : f) {
+        char* end = nullptr;
+        std::strtod(v.c_str(), &end);
+        if (v.empty() || end != v.c_str() + v.size()) return false;
+    }
+    return true;
+}
+
+// The header (the last non-numeric line before the first numeric row, a leading '#' removed,
+// if it has as many fields as that row: a title line is no header) and the number of columns
+// of the first numeric row (0: no numeric row).
+std::pair<std::vector<std::string>, std::size_t> dataColumns(const fs::path& p) {
+    std::ifstream in(p);
+    std::string line;
+    std::vector<std::string> header;
+    while (std::getline(in, line)) {
+        auto f = dataFields(line);
+        if (f.empty()) continue;
+        if (numericRow(f)) {
+            if (header.size() != f.size()) header.clear();
+            return {header, f.size()};
+        }
+        const auto b = line.find_first_not_of(" \t");
+        header = dataFields(b != std::string::npos && line[b] == '#' ? line.substr(b + 1) : line);
+    }
+    return {{}, 0};
+}
+
+} // namespace
+
+void readFunctionReference(YamlDict& f, FunctionObjectSpec& s, const fs::path& caseDir) {
+    auto& ref = s.reference;
+    ref = {};
+    ref.line = f.lineOf("reference");
+    // The quantities this function writes (the names in its .csv headers), first = default.
+    std::vector<std::string> quantities;
+    std::size_t nSeries = 1;
+    std::string seriesWord;
+    if (s.type == "probes") {
+        for (const auto& q : s.fields) {
+            if (q == "U") quantities.insert(quantities.end(), {"U_x", "U_y", "U_z"});
+            else quantities.push_back(q);
+        }
+        nSeries = s.locations.size();
+        seriesWord = "probe";
+    } else if (s.type == "waterHeight") {
+        quantities = {"hB", "hL"};
+        nSeries = s.locations.size();
+        seriesWord = "location";
+    } else if (s.type == "surgeFront") {
+        quantities = {"x"};
+    } else {
+        for (const char* q : {"Fp", "Fv", "Mp", "Mv"})
+            for (const char* c : {"_x", "_y", "_z"}) quantities.push_back(str(q, c));
+    }
+    auto joined = [](const std::vector<std::string>& v) {
+        std::string out;
+        for (const auto& x : v) {
+            if (!out.empty()) out += ", ";
+            out += x;
+        }
+        return out;
+    };
+
+    // The short form `reference: FILE`: time in column 0, column 1 compared with series 0.
+    std::optional<YamlDict> r;
+    if (f.isScalar("reference")) ref.file = f.requireString("reference");
+    else if (f.isMap("reference")) {
+        r = f.subDict("reference");
+        r->onlyKeys({"file", "time", "columns", "field", "window"});
+        ref.file = r->requireString("file");
+    } else {
+        f.fail("reference", str("expected a data file, or a mapping {file: F, time: COLUMN, columns: "
+                            "{COLUMN: PROBE, ...}}, got ", YamlDict::describeNode(f.node("reference"))));
+    }
+    YamlDict& at = r ? *r : f;
+    const std::string fileKey = r ? "file" : "reference";
+    if (ref.file.empty()) at.fail(fileKey, "expected a data file path relative to the case");
+    const fs::path p = fs::path(ref.file).is_absolute() ? fs::path(ref.file) : caseDir / ref.file;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) at.fail(fileKey, str("expected an existing data file, '", p.string(), "' not found"));
+    const auto [header, nColumns] = dataColumns(p);
+    if (nColumns < 2)
+        at.fail(fileKey, str("expected a data file with at least two numeric columns (time, value), '", p.string(),
+                             "' has ", nColumns ? "one" : "no numeric rows"));
+    auto labelOf = [&](int c) {
+        return std::size_t(c) < header.size() && !header[c].empty() ? header[c] : str("column ", std::to_string(c));
+    };
+    // A column given by its header name, or by its number counted from 0.
+    auto column = [&](const YAML::Node& n, const std::string& key) {
+        const std::string v = n.IsScalar() ? n.Scalar() : "";
+        for (std::size_t i = 0; i < header.size() && i < nColumns; ++i)
+            if (!v.empty() && header[i] == v) return int(i);
+        if (!v.empty() && std::all_of(v.begin(), v.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) &&
+            v.size() < 6 && std::size_t(std::stoi(v)) < nColumns)
+            return std::stoi(v);
+        at.failAt(n, key, str("expected a column of ", ref.file, ": ",
+                              header.empty() ? std::string() : str("one of ", joined(header), ", or "), "a number 0..",
+                              std::to_string(nColumns - 1), ", got ", YamlDict::describeNode(n)));
+    };
+
+    if (!r) {
+        ref.timeColumn = 0;
+        ref.columns = {1};
+        ref.series = {0};
+    } else {
+        if (r->has("time")) ref.timeColumn = column(r->node("time"), "time");
+        if (!r->has("columns")) {
+            ref.columns = {ref.timeColumn == 1 ? 0 : 1};
+            ref.series = {0};
+        } else {
+            const YAML::Node n = r->node("columns");
+            if (n.IsSequence()) {
+                // [time, value, ...]: the form of sphPostProcess -referenceColumns.
+                if (r->has("time"))
+                    r->fail("columns", "expected a mapping {COLUMN: PROBE, ...} when `time` is given (a list "
+                                       "[time, value, ...] names the time column itself)");
+                if (n.size() < 2)
+                    r->fail("columns", str("expected a list of at least two columns [time, value, ...], got ",
+                                           YamlDict::describeNode(n)));
+                ref.timeColumn = column(n[0], "columns");
+                for (std::size_t i = 1; i < n.size(); ++i) {
+                    ref.columns.push_back(column(n[i], "columns"));
+                    ref.series.push_back(-1);
+                }
+            } else if (n.IsMap() && n.size() > 0) {
+                for (auto it = n.begin(); it != n.end(); ++it) {
+                    const std::string name = it->first.Scalar();
+                    ref.columns.push_back(column(it->first, str("columns.", name)));
+                    // The probe or location number, as in the `# Probe N` header: N or probeN.
+                    const YAML::Node v = it->second;
+                    std::string t = v.IsScalar() ? v.Scalar() : "";
+                    if (!seriesWord.empty() && t.rfind(seriesWord, 0) == 0) t = t.substr(seriesWord.size());
+                    int k = -1;
+                    if (!t.empty() && t.size() < 6 &&
+                        std::all_of(t.begin(), t.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+                        k = std::stoi(t);
+                    if (k < 0 || std::size_t(k) >= nSeries)
+                        r->failAt(v, str("columns.", name),
+                                  nSeries == 1 ? str("expected 0 (function '", s.name, "' writes one series), got ",
+                                                     YamlDict::describeNode(v))
+                                               : str("expected the ", seriesWord, " this column was measured at, 0..",
+                                                     std::to_string(nSeries - 1), " (or ", seriesWord, "0..",
+                                                     seriesWord, std::to_string(nSeries - 1), "), got ",
+                                                     YamlDict::describeNode(v)));
+                    ref.series.push_back(k);
+                }
+            } else {
+                r->fail("columns", str("expected a mapping {COLUMN: ", seriesWord.empty() ? std::string("0") : str(seriesWord, "N"),
+                                       ", ...} (COLUMN a header name or number of the file) or a list [time, value, "
+                                       "...], got ", YamlDict::describeNode(n)));
+            }
+        }
+        for (int c : ref.columns)
+            if (c == ref.timeColumn)
+                r->fail("columns", str("expected value columns other than the time column ", labelOf(c)));
+        if (r->has("field")) {
+            const std::string q = r->requireString("field");
+            if (std::find(quantities.begin(), quantities.end(), q) == quantities.end())
+                r->fail("field", str("expected a quantity function '", s.name, "' writes: ", joined(quantities),
+                                     ", got '", q, "'"));
+            ref.field = q;
+        }
+        if (r->has("window")) {
+            const YAML::Node w = r->node("window");
+            double a = 0, b = 0;
+            bool ok = w.IsSequence() && w.size() == 2;
+            try {
+                if (ok) {
+                    a = w[0].as<double>();
+                    b = w[1].as<double>();
+                }
+            } catch (const YAML::Exception&) {
+                ok = false;
+            }
+            if (!ok || !(b > a) || !std::isfinite(a) || !std::isfinite(b))
+                r->fail("window", str("expected [from, to] in seconds with to > from, got ", YamlDict::describeNode(w)));
+            ref.window = {a, b};
+        }
+        r->finish();
+    }
+    if (ref.field.empty()) ref.field = quantities.empty() ? "" : quantities.front();
+    for (int c : ref.columns) ref.labels.push_back(labelOf(c));
 }
 
 } // namespace sph

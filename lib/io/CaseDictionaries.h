@@ -23,11 +23,18 @@ struct CaseSettings {
     PhysicalProperties physics;
     Schemes schemes;
     std::optional<PreProcessSettings> preProcess;
+    std::optional<RefinementSettings> refinement;   // system/refinementDict, when enabled
 };
 
 // Reads constant/physicalProperties first (it fixes the dimension), then the others.
 // withPreProcess: also read system/preProcessDict (sphPreProcess needs it, sphFoam not).
 CaseSettings readCase(const std::filesystem::path& caseDir, bool withControl, bool withPreProcess);
+
+// The optional `reference` of a function entry f (controlDict `functions`, sphPostProcess
+// -dict), into s.reference; s.type, fields and locations must be read already. Validates the
+// keys and the columns against the data file (relative to caseDir). docs/postprocessing.md.
+class YamlDict;
+void readFunctionReference(YamlDict& f, FunctionObjectSpec& s, const std::filesystem::path& caseDir);
 
 // Human-readable summary of every setting, defaults included (printed in the log header).
 std::string describe(const CaseSettings&);

@@ -74,12 +74,18 @@ void writeBlock(std::ofstream& out, std::size_t n, int components, Fn value) {
 } // namespace
 
 template <int D>
-void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, const std::vector<Real>& p) {
+void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, const std::vector<Real>& p,
+                       const std::vector<VtpPointArray>& extra) {
     const std::size_t n = particles.size();
     const char* field = p.size() != n ? "p" : particles.mismatchedField();
     if (field)
         throw RunError(file.string() + ": cannot write particles: field '" + field +
                        "' does not have one entry per particle (there are " + std::to_string(n) + ")");
+    for (const VtpPointArray& e : extra)
+        if (e.components < 1 || e.name.empty() || e.values.size() != n * std::size_t(e.components))
+            throw RunError(file.string() + ": cannot write particles: point array '" + e.name + "' has " +
+                           std::to_string(e.values.size()) + " values, expected " + std::to_string(n) +
+                           " x " + std::to_string(e.components));
     if (!littleEndian()) throw RunError(file.string() + ": cannot write particles: big-endian host");
 
     // The XML header names each array and the offset of its block in the appended data.
@@ -102,6 +108,10 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, co
     for (const auto& a : pointData)
         xml << "        <DataArray type=\"" << a.type << "\" Name=\"" << a.name << "\" NumberOfComponents=\""
             << a.components << "\" format=\"appended\" offset=\"" << next(a) << "\"/>\n";
+    for (const VtpPointArray& e : extra)
+        xml << "        <DataArray type=\"Float32\" Name=\"" << e.name << "\" NumberOfComponents=\""
+            << e.components << "\" format=\"appended\" offset=\""
+            << next({e.name.c_str(), "Float32", e.components, 4}) << "\"/>\n";
     xml << "      </PointData>\n"
         << "      <Points>\n";
     // Points in double precision: positions of small particles far from the origin need it.
@@ -138,6 +148,10 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, co
         writeBlock<std::uint8_t>(out, n, 1, [&](std::size_t i, int) { return P.type[i]; });
         writeBlock<std::int64_t>(out, n, 1, [&](std::size_t i, int) { return P.id[i]; });
         writeBlock<std::int8_t>(out, n, 1, [&](std::size_t i, int) { return P.level[i]; });
+        for (const VtpPointArray& e : extra)
+            writeBlock<float>(out, n, e.components, [&](std::size_t i, int k) {
+                return toFloat(e.values[i * std::size_t(e.components) + std::size_t(k)]);
+            });
         writeBlock<double>(out, n, 3, [&](std::size_t i, int k) { return k < D ? double(P.x[i][k]) : 0.0; });
         writeBlock<std::int64_t>(out, n, 1, [](std::size_t i, int) { return std::int64_t(i); });
         writeBlock<std::int64_t>(out, n, 1, [](std::size_t i, int) { return std::int64_t(i + 1); });
@@ -153,7 +167,9 @@ void writeParticlesVtp(const fs::path& file, const ParticleSet<D>& particles, co
     commitTempFile(tmp, file);
 }
 
-template void writeParticlesVtp<2>(const fs::path&, const ParticleSet<2>&, const std::vector<Real>&);
-template void writeParticlesVtp<3>(const fs::path&, const ParticleSet<3>&, const std::vector<Real>&);
+template void writeParticlesVtp<2>(const fs::path&, const ParticleSet<2>&, const std::vector<Real>&,
+                                   const std::vector<VtpPointArray>&);
+template void writeParticlesVtp<3>(const fs::path&, const ParticleSet<3>&, const std::vector<Real>&,
+                                   const std::vector<VtpPointArray>&);
 
 } // namespace sph

@@ -6,13 +6,23 @@
 #include "core/ParticleSet.h"
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace sph {
 
-// p: pressure per particle, same order as particles. Written to a temporary name and renamed.
+// A further point array (Float32), e.g. sphPreProcess's wallNormal / wallDistance:
+// values.size() = n * components, particle-major.
+struct VtpPointArray {
+    std::string name;
+    int components = 1;
+    std::vector<double> values;
+};
+
+// p: pressure per particle, same order as particles. extra: further point arrays written
+// after the standard ones. Written to a temporary name and renamed.
 template <int D>
 void writeParticlesVtp(const std::filesystem::path& file, const ParticleSet<D>& particles,
-                       const std::vector<Real>& p);
+                       const std::vector<Real>& p, const std::vector<VtpPointArray>& extra = {});
 
 } // namespace sph

@@ -7,7 +7,12 @@
 // viscosity model and the density diffusion are template policies chosen once per case, so
 // terms that are off are not in the compiled loop. Wall particles (DBC, Crespo et al. 2007)
 // take continuity from their fluid neighbours only; their positions are not integrated.
+// The wall mode is a template policy too (boundary/WallModes.h): with LustWalls the wall
+// particles are inert and each fluid particle near a wall sums over its LUST fictitious
+// particles instead (boundary/LustFictitious.h); the DBC loop is compiled as before.
 
+#include "boundary/LustFictitious.h"
+#include "boundary/WallModes.h"
 #include "core/ParticleSet.h"
 #include "neighbours/CellGrid.h"
 #include "physics/PairContext.h"
@@ -15,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace sph {
@@ -35,12 +41,13 @@ struct ForceInput {
     const std::vector<Real>& c;    // speed of sound per particle
     const CellGrid<D>& grid;
     const PhysicsParameters<D>& prm;
+    const LustInput<D>* lust = nullptr;   // LustWalls only: the signed-distance grid and stencil
 };
 
 // Neighbours are processed in batches of this many (any number of neighbours works).
 inline constexpr int kBatch = 128;
 
-template <int D, class Kernel, class Viscosity, class Diffusion>
+template <int D, class Kernel, class Viscosity, class Diffusion, class Walls = DbcWalls>
 void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
                     const Diffusion& diffusion, ForceResult<D>& out) {
     const ParticleSet<D>& P = in.particles;
@@ -60,6 +67,13 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     const Real h = in.prm.h;
     const Vec<D> g = in.prm.gravity;
     constexpr std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::fluid);
+    constexpr bool inertWalls = Walls::inertWalls;
+    [[maybe_unused]] LustInput<D> lust{};
+    if constexpr (inertWalls) {
+        if (!in.lust || !in.lust->field || !in.lust->wallAcc) throw std::logic_error("evaluateForces: LUST input missing");
+        lust = *in.lust;
+    }
+    [[maybe_unused]] const TaitEquationOfState eos{in.prm.rho0, in.prm.gamma, in.prm.B, in.prm.c0};
 
     Real maxMu = 0, maxAcc2 = 0, maxC = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : maxMu, maxAcc2, maxC)
@@ -70,9 +84,11 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
         const Real pi = p[i];
         const Real ci = cs[i];
         const bool iFluid = type[i] == fluid;
-        if (!iFluid && !in.grid.anyMarkedNear(xi)) {  // a dry wall particle: nothing to do
+        // a dry DBC wall particle, or any wall particle under LUST: nothing to do
+        if (!iFluid && (inertWalls || !in.grid.anyMarkedNear(xi))) {
             out.acc[i] = Vec<D>::zero();
             out.drho[i] = 0;
+            if constexpr (inertWalls) lust.wallAcc[i] = Vec<D>::zero();
             maxC = std::max(maxC, ci);
             continue;
         }
@@ -115,12 +131,15 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
                 const Real r2 = norm2(xi - x[j]);
                 batch[nb] = j;
                 batchR2[nb] = r2;
-                // wall-wall pairs carry nothing in DBC: a wall particle keeps fluid neighbours only
-                nb += (r2 < support2) & (r2 > selfR2) & (iFluid | (type[j] == fluid));
+                // wall-wall pairs carry nothing in DBC: a wall particle keeps fluid neighbours only;
+                // under LUST no wall particle is a neighbour
+                nb += (r2 < support2) & (r2 > selfR2) & ((iFluid & !inertWalls) | (type[j] == fluid));
                 if (nb == kBatch) interact();
             }
         });
         interact();
+        if constexpr (inertWalls)
+            addLustFictitious<D>(lust, i, kernel, visc, eos, eta2, h, xi, vi, rhoi, pi, ci, acc, drho, muI);
 
         if (iFluid) {
             acc += g;

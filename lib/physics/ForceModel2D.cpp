@@ -7,7 +7,7 @@ namespace sph {
 template <>
 std::unique_ptr<ForceModel<2>> makeForceModel<2>(const Schemes& s, const ViscositySettings& v,
                                                    const PhysicsParameters<2>& prm) {
-    return buildForceModel<2>(s, v, prm);
+    return buildForWalls<2>(s, v, prm);
 }
 
 } // namespace sph

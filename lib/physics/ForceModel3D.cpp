@@ -7,7 +7,7 @@ namespace sph {
 template <>
 std::unique_ptr<ForceModel<3>> makeForceModel<3>(const Schemes& s, const ViscositySettings& v,
                                                    const PhysicsParameters<3>& prm) {
-    return buildForceModel<3>(s, v, prm);
+    return buildForWalls<3>(s, v, prm);
 }
 
 } // namespace sph

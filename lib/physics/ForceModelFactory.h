@@ -10,6 +10,8 @@
 #include "physics/ForceModel.h"
 #include "physics/LaminarViscosity.h"
 
+#include <stdexcept>
+
 namespace sph {
 
 template <class T> constexpr const char* policyName();
@@ -19,17 +21,19 @@ template <> constexpr const char* policyName<NoDensityDiffusion>() { return "NoD
 template <> constexpr const char* policyName<DensityDiffusionMolteni>() { return "DensityDiffusionMolteni"; }
 template <> constexpr const char* policyName<DensityDiffusionFourtakas>() { return "DensityDiffusionFourtakas"; }
 
-template <int D, template <int> class Kernel, class Viscosity, class Diffusion>
+template <int D, template <int> class Kernel, class Viscosity, class Diffusion, class Walls>
 class ComposedForceModel final : public ForceModel<D> {
 public:
     ComposedForceModel(Kernel<D> k, Viscosity v, Diffusion d, const char* kernelName)
         : kernel_(k), visc_(v), diff_(d), kernelName_(kernelName) {}
     void evaluate(const ForceInput<D>& in, ForceResult<D>& out) const override {
-        evaluateForces<D>(in, kernel_, visc_, diff_, out);
+        evaluateForces<D, Kernel<D>, Viscosity, Diffusion, Walls>(in, kernel_, visc_, diff_, out);
     }
     Real support() const override { return kernel_.support(); }
     std::string name() const override {
-        return std::string(kernelName_) + " + " + policyName<Viscosity>() + " + " + policyName<Diffusion>();
+        std::string n = std::string(kernelName_) + " + " + policyName<Viscosity>() + " + " + policyName<Diffusion>();
+        if constexpr (Walls::inertWalls) n += std::string(" + ") + Walls::name + " walls";
+        return n;
     }
 
 private:
@@ -39,41 +43,60 @@ private:
     const char* kernelName_;
 };
 
-template <int D, template <int> class Kernel, class Viscosity>
+template <int D, class Walls, template <int> class Kernel, class Viscosity>
 std::unique_ptr<ForceModel<D>> withDiffusion(const Schemes& s, const PhysicsParameters<D>& prm, Viscosity visc,
                                              const char* kernelName) {
     const Kernel<D> k(prm.h);
     const Real twoDeltaHC0 = 2 * prm.delta * prm.h * prm.c0;
     switch (s.densityDiffusion) {
         case DensityDiffusionType::none:
-            return std::make_unique<ComposedForceModel<D, Kernel, Viscosity, NoDensityDiffusion>>(
+            return std::make_unique<ComposedForceModel<D, Kernel, Viscosity, NoDensityDiffusion, Walls>>(
                 k, visc, NoDensityDiffusion{}, kernelName);
         case DensityDiffusionType::molteni:
-            return std::make_unique<ComposedForceModel<D, Kernel, Viscosity, DensityDiffusionMolteni>>(
+            return std::make_unique<ComposedForceModel<D, Kernel, Viscosity, DensityDiffusionMolteni, Walls>>(
                 k, visc, DensityDiffusionMolteni{twoDeltaHC0}, kernelName);
         case DensityDiffusionType::fourtakas:
-            return std::make_unique<ComposedForceModel<D, Kernel, Viscosity, DensityDiffusionFourtakas>>(
+            return std::make_unique<ComposedForceModel<D, Kernel, Viscosity, DensityDiffusionFourtakas, Walls>>(
                 k, visc, DensityDiffusionFourtakas{twoDeltaHC0, prm.rho0, prm.rho0 / prm.B, 1 / prm.gamma},
                 kernelName);
     }
     return nullptr;
 }
 
-template <int D, template <int> class Kernel>
+template <int D, class Walls, template <int> class Kernel>
 std::unique_ptr<ForceModel<D>> withViscosity(const Schemes& s, const ViscositySettings& v,
                                              const PhysicsParameters<D>& prm, const char* kernelName) {
     if (v.type == ViscosityType::laminar)
-        return withDiffusion<D, Kernel>(s, prm, LaminarViscosity{prm.nu}, kernelName);
-    return withDiffusion<D, Kernel>(s, prm, ArtificialViscosity{prm.alpha, prm.h}, kernelName);
+        return withDiffusion<D, Walls, Kernel>(s, prm, LaminarViscosity{prm.nu}, kernelName);
+    return withDiffusion<D, Walls, Kernel>(s, prm, ArtificialViscosity{prm.alpha, prm.h}, kernelName);
 }
 
-template <int D>
+template <int D, class Walls = DbcWalls>
 std::unique_ptr<ForceModel<D>> buildForceModel(const Schemes& s, const ViscositySettings& v,
                                                const PhysicsParameters<D>& prm) {
     switch (s.kernel) {
-        case KernelType::wendlandC2: return withViscosity<D, WendlandC2>(s, v, prm, "WendlandC2");
-        case KernelType::cubicSpline: return withViscosity<D, CubicSpline>(s, v, prm, "CubicSpline");
-        case KernelType::quinticSpline: return withViscosity<D, QuinticSpline>(s, v, prm, "QuinticSpline");
+        case KernelType::wendlandC2: return withViscosity<D, Walls, WendlandC2>(s, v, prm, "WendlandC2");
+        case KernelType::cubicSpline: return withViscosity<D, Walls, CubicSpline>(s, v, prm, "CubicSpline");
+        case KernelType::quinticSpline: return withViscosity<D, Walls, QuinticSpline>(s, v, prm, "QuinticSpline");
+    }
+    return nullptr;
+}
+
+// The LUST wall mode's instantiations (ForceModelLust2D.cpp, ForceModelLust3D.cpp: compiled
+// apart so the doubled set of loops builds in parallel).
+template <int D>
+std::unique_ptr<ForceModel<D>> makeLustForceModel(const Schemes& s, const ViscositySettings& v,
+                                                  const PhysicsParameters<D>& prm);
+
+// Dispatch on the wall mode (sphSchemes boundary).
+template <int D>
+std::unique_ptr<ForceModel<D>> buildForWalls(const Schemes& s, const ViscositySettings& v,
+                                             const PhysicsParameters<D>& prm) {
+    switch (s.boundary) {
+        case BoundaryType::dbc: return buildForceModel<D, DbcWalls>(s, v, prm);
+        case BoundaryType::lust: return makeLustForceModel<D>(s, v, prm);
+        case BoundaryType::integral:
+            throw std::invalid_argument("boundary integral: the semi-analytical wall model has no pair loop yet");
     }
     return nullptr;
 }

@@ -26,7 +26,7 @@ void printTimingBreakdown(std::ostream& os, const TimingBreakdown& t, std::int64
     line("neighbour search", t.neighbours);
     line("interactions", t.interactions);
     line("integration", t.integration);
-    line("splitting/coalescing", t.adaptivity);
+    line("adaptivity (split/merge)", t.adaptivity);
     line("I/O", t.io);
     const double other = t.total - t.neighbours - t.interactions - t.integration - t.adaptivity - t.io;
     line("other", other > 0 ? other : 0);

@@ -4,6 +4,7 @@
 #include "core/InputError.h"
 #include "integration/FluidSolver.h"
 #include "integration/StabilityGuard.h"
+#include "io/BoundaryParticlesFile.h"
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 #include "io/VtpWriter.h"
@@ -108,8 +109,11 @@ public:
         prm.gravity = toVec<D>(s.physics.gravity);
         const double dp = scalar(info_, "dp", file);
         prm.h = s.schemes.hOverDp * dp;
+        // With variable resolution split and merged fluid particles carry their own h: only the
+        // walls must still have the base one.
         for (std::size_t i = 0; i < particles.size(); ++i)
-            if (std::fabs(particles.h[i] - prm.h) > 1e-12 * prm.h)
+            if ((!s.refinement || particles.type[i] != std::uint8_t(ParticleType::fluid)) &&
+                std::fabs(particles.h[i] - prm.h) > 1e-12 * prm.h)
                 throw InputError((s.caseDir / "system" / "sphSchemes").string(), 0, "hOverDp",
                                  "particles in " + file.string() + " carry h = " + std::to_string(particles.h[i]) +
                                      " but hOverDp * dp = " + std::to_string(prm.h) + ": re-run sphPreProcess");
@@ -127,6 +131,15 @@ public:
 
         solver_ = std::make_unique<FluidSolver<D>>(std::move(particles), prm, s.schemes, s.physics.viscosity, domain,
                                                    s.control.maxCo);
+        if (s.schemes.boundary == BoundaryType::lust) {   // LUST: the walls' signed-distance grid
+            const fs::path bp = s.caseDir / "constant" / "boundaryParticles.h5";
+            if (!fs::exists(bp))
+                throw RunError(bp.string() + " is missing: boundary lust needs the wall normals (re-run sphPreProcess)");
+            solver_->setLustWalls(readBoundaryParticles<D>(bp), dp);
+        }
+        if (s.refinement)   // system/refinementDict: the variable-h loop and the adapt step
+            solver_->enableRefinement(*s.refinement, s.schemes, s.physics.viscosity,
+                                      prm.rho0 * std::pow(dp, double(D)));
         for (auto& e : extras) {
             if (e.name == "verletPreviousVelocity" && e.components == D) {
                 auto& vp = solver_->verletPreviousVelocity();
@@ -161,11 +174,30 @@ public:
             << P.count(ParticleType::wall) << ")\n"
             << "Resolved: h = " << prm.h << " m, c0 = " << prm.c0 << " m/s, B = " << prm.B << " Pa\n"
             << "Force model: " << solver_->forceModel().name() << " (support " << solver_->forceModel().support()
-            << " m), boundary DBC, time scheme " << toString(solver_->scheme()) << "\n"
+            << " m), boundary " << (s_.schemes.boundary == BoundaryType::lust ? "LUST" : "DBC") << ", time scheme " << toString(solver_->scheme()) << "\n"
 #ifdef _OPENMP
             << "Threads: " << omp_get_max_threads() << "\n"
 #endif
-            << "\nStarting time loop\n\n" << std::flush;
+            << std::flush;
+        if (const auto* a = solver_->adapter()) {
+            const auto& r = *s_.refinement;
+            out << "Variable resolution: maxLevel " << r.maxLevel << ", " << r.regions.size() << " region(s), stencil "
+                << a->plan().stencil.name << " (" << a->plan().stencil.size() << " daughters, eps " << a->plan().eps
+                << ", alpha " << a->plan().alpha << ", E* " << a->plan().Estar << "), coalescing "
+                << (r.coalescing ? "on" : "off") << ", hysteresis margin " << a->hysteresisMargin() << " m\n";
+            // A fresh run refines its initial particles before the first step (one level per
+            // pass); a restart starts from a state that was adapted before it was written.
+            if (step_ == 0) {
+                AdaptCounts total;
+                for (int pass = 0; pass < r.maxLevel; ++pass) {
+                    const AdaptCounts c = solver_->adapt(time_);
+                    total.splits += c.splits;
+                    total.merges += c.merges;
+                }
+                out << "Initial refinement: " << total.splits << " split(s); " << levelLine() << "\n";
+            }
+        }
+        out << "\nStarting time loop\n\n" << std::flush;
         const double initialMass = solver_->mass();
         functions_->execute(time_, solver_->particles());
 
@@ -193,6 +225,9 @@ public:
             lastDt = dt;
             if (auto f = checkParticles(solver_->particles(), prm.rho0, c.guard)) return stop(*f, /*restore*/ true);
             time_ = tNew;
+            const AdaptCounts adapted = solver_->adapt(time_);   // variable resolution only
+            splitsSinceWrite_ += adapted.splits;
+            mergesSinceWrite_ += adapted.merges;
 
             bool write = false;
             if (c.writeControl == WriteControl::timeStep) {
@@ -214,7 +249,13 @@ public:
                     << "  excluded = " << solver_->excludedIds().size() << "\n"
                     << "ExecutionTime = " << std::setprecision(4) << clock_.executionTime() << " s  ClockTime = "
                     << std::setprecision(4) << clock << " s  (" << std::setprecision(3) << 100 * done << " %, about "
-                    << formatDuration(done > 0 ? clock * (1 - done) / done : 0) << " left)\n\n"
+                    << formatDuration(done > 0 ? clock * (1 - done) / done : 0) << " left)\n";
+                if (solver_->adapter()) {
+                    out << "Adaptivity: " << splitsSinceWrite_ << " split(s), " << mergesSinceWrite_
+                        << " merge(s) since the last write; " << levelLine() << "\n";
+                    splitsSinceWrite_ = mergesSinceWrite_ = 0;
+                }
+                out << "\n"
                     << std::setprecision(6) << std::flush;  // the log is followed while it runs
                 lastProgress = clock;
             } else if (clock_.clockTime() - lastProgress > 30) {
@@ -235,6 +276,7 @@ public:
         tb.neighbours = solver_->timings().neighbours;
         tb.interactions = solver_->timings().interactions;
         tb.integration = solver_->timings().integration;
+        tb.adaptivity = solver_->timings().adaptivity;
         tb.io = ioSeconds_;
         tb.total = clock_.clockTime();
         printTimingBreakdown(out, tb, step_ - stepAtStart, solver_->particles().size());
@@ -243,6 +285,15 @@ public:
     }
 
 private:
+    // "fluid per level: 0: n0, 1: n1, ..." (variable resolution).
+    std::string levelLine() const {
+        std::ostringstream o;
+        o << "fluid per level:";
+        const auto counts = solver_->adapter()->levelCounts(solver_->particles());
+        for (std::size_t l = 0; l < counts.size(); ++l) o << (l ? ", " : " ") << l << ": " << counts[l];
+        return o.str();
+    }
+
     void writeTime(double lastDt) {
         const auto t0 = std::chrono::steady_clock::now();
         const fs::path dir = s_.caseDir / timeName(time_);
@@ -261,7 +312,7 @@ private:
             std::ostringstream ids;
             for (auto id : solver_->excludedIds()) ids << id << ' ';
             info.strings["excludedIds"] = ids.str();
-            info.strings["schemes"] = solver_->forceModel().name() + ", DBC, " + toString(solver_->scheme());
+            info.strings["schemes"] = solver_->forceModel().name() + (s_.schemes.boundary == BoundaryType::lust ? ", LUST, " : ", DBC, ") + toString(solver_->scheme());
             std::vector<ExtraArray> extras;
             if (!solver_->verletPreviousVelocity().empty()) {
                 ExtraArray v{"verletPreviousVelocity", D, {}};
@@ -303,6 +354,7 @@ private:
     std::int64_t step_ = 0;
     double dtInitial_ = 0;
     double ioSeconds_ = 0;
+    std::size_t splitsSinceWrite_ = 0, mergesSinceWrite_ = 0;
     RunClock clock_;
 };
 

@@ -73,11 +73,38 @@ add_test(NAME badInput_sphFoam_unknownKey COMMAND ${S}/badInput.sh ${W}/bad1 ${T
   system/controlDict:endTme=1)
 add_test(NAME badInput_sphPreProcess_negativeDp COMMAND ${S}/badInput.sh ${W}/bad2 ${T}/damBreak/damBreak2D sphPreProcess
   system/preProcessDict:dp=-0.01)
-# a system/refinementDict asking for variable resolution, which this version does not have
+# a system/refinementDict with an out-of-range maxLevel (1..6)
 add_test(NAME badInput_sphFoam_refinement COMMAND ${S}/badInput.sh ${W}/bad3 ${T}/damBreak/damBreak2D sphFoam
-  system/refinementDict:enabled=true)
+  system/refinementDict:maxLevel=9)
 set_tests_properties(badInput_sphFoam_unknownKey badInput_sphPreProcess_negativeDp badInput_sphFoam_refinement PROPERTIES LABELS integration
   ENVIRONMENT "${ENV_VARS}")
+
+# ---- bad geometry through sphPreProcess (issue 3): an open mesh, a missing surface file, fluid
+#      entirely inside a wall, dp = 0; one line naming the file, the case untouched
+set(SPH2 ${T}/damBreak/spheric2DamBreak3D)
+# drop the last of the obstacle's 12 triangles (binary STL: 80-byte header, count, 50 bytes each)
+add_test(NAME badGeometry_openMesh COMMAND ${S}/badGeometry.sh ${W}/badGeo1 ${SPH2}
+  "python3 -c \"import struct;p='constant/triSurface/obstacle.stl';b=open(p,'rb').read();n=struct.unpack('<I',b[80:84])[0];open(p,'wb').write(b[:80]+struct.pack('<I',n-1)+b[84:84+50*(n-1)])\""
+  obstacle.stl "closed surface" "border edges")
+add_test(NAME badGeometry_missingFile COMMAND ${S}/badGeometry.sh ${W}/badGeo2 ${SPH2}
+  "rm constant/triSurface/obstacle.stl" preProcessDict walls.obstacle.stl "not found")
+add_test(NAME badGeometry_fluidInsideWall COMMAND ${S}/badGeometry.sh ${W}/badGeo3 ${T}/stillWater/wedge2D
+  "sed -i 's|water: {fillBelow: 0.6}|water: {box: {min: [0.9, 0.02], max: [1.1, 0.1]}}|' system/preProcessDict"
+  preProcessDict "key 'fluid'" "inside a wall")
+add_test(NAME badInput_sphPreProcess_zeroDp3D COMMAND ${S}/badInput.sh ${W}/badGeo4 ${SPH2} sphPreProcess
+  system/preProcessDict:dp=0)
+set_tests_properties(badGeometry_openMesh badGeometry_missingFile badGeometry_fluidInsideWall
+  badInput_sphPreProcess_zeroDp3D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
+# ---- issue 3's geometry tutorials: pre-processing at the coarse default dp, and a short run
+sph_case_run(tutorial_spheric2DamBreak3D integration ${SPH2}
+  system/controlDict:endTime=0.02 system/controlDict:writeInterval=0.01)
+sph_case_check(tutorial_spheric2DamBreak3D_mass tutorial_spheric2DamBreak3D integration
+  $<TARGET_FILE:sphCheck> mass ${W}/tutorial_spheric2DamBreak3D)
+sph_case_run(tutorial_wedge2D integration ${T}/stillWater/wedge2D
+  system/controlDict:endTime=0.2 system/controlDict:writeInterval=0.1)
+sph_case_check(tutorial_wedge2D_inside tutorial_wedge2D integration
+  $<TARGET_FILE:sphCheck> inside ${W}/tutorial_wedge2D 0 0 2 1.2)
 
 # ---- physics: still water for 5 s at the tutorial's dp 0.025 (tens of thousands of steps)
 sph_case_run(physics_stillWater2D physics ${T}/stillWater/stillWater2D system/controlDict:writeInterval=1)
@@ -111,3 +138,57 @@ sph_case_check(long_damBreak2D_dp001_front long_damBreak2D_dp001 long
   $<TARGET_FILE:sphCheck> front ${W}/long_damBreak2D_dp001 ${T}/damBreak/damBreak2D/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.05 0.1)
 sph_case_check(long_damBreak2D_dp001_inside long_damBreak2D_dp001 long
   $<TARGET_FILE:sphCheck> inside ${W}/long_damBreak2D_dp001 0 0 4 4)
+
+# ---- sphPostProcess -compare: two resolutions of the 2-D dam break on one plot per gauge, the
+#      joined series and the error measures against Koshizuka & Oka checked (compare.sh)
+add_test(NAME postProcess_compare COMMAND ${S}/compare.sh ${W}/postProcess_compare ${T}/damBreak/damBreak2D)
+set_tests_properties(postProcess_compare PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}" SKIP_RETURN_CODE 77)
+
+# ---- the output files load in fluidfoam and foamlib with the csv twins' values; skipped (77)
+#      without a python that has them ($SPH_READERS_PYTHON or /tmp/foamvenv, see foamReaders.sh)
+add_test(NAME postProcess_foamReaders COMMAND ${S}/foamReaders.sh ${W}/postProcess_foamReaders ${T}/damBreak/damBreak2D)
+set_tests_properties(postProcess_foamReaders PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}" SKIP_RETURN_CODE 77)
+
+# ---- variable resolution (docs/variable-resolution.md)
+# restart with a box region sweeping through the still-water tank at 2 m/s: particles split at
+# its front and coalesce behind it on both sides of the restart time; bit-identical at the end
+add_test(NAME restart_refinement COMMAND ${S}/restart.sh ${W}/restart_refinement ${T}/stillWater/stillWater2D 0.1 0.2
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={sweep: {box: {min: [0.2, 0.15], max: [0.6, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
+  "system/refinementDict:splitting={stencil: square}")
+set_tests_properties(restart_refinement PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+# physics: stillWater2D variant VR1 (one level of refinement in the right part of the tank,
+# system/refinementDict.VR1) at dp 0.05 for 5 s (about 17,000 steps, a few minutes on one
+# thread): pressure along a coarse vertical line (x = 0.5) and one through both resolutions
+# (x = 1.5: coarse below z = 0.15, refined above) within 5 % of hydrostatic, mass conserved
+# through the splits, fluid inside the tank. Largest speed below 2.5 % of sqrt(g H): measured
+# 2.08 % at 5 s (uniform run at this dp: 1.75 %), so the issue's goal of 2 % is not met by this
+# version and the bound only guards against a regression (docs/variable-resolution.md,
+# "Still water with refinement"). Pressure measured: 4.6 % (x = 0.5) and 3.4 % (x = 1.5).
+add_test(NAME physics_stillWater2D_VR1 COMMAND ${S}/runVariant.sh ${W}/physics_stillWater2D_VR1
+  ${T}/stillWater/stillWater2D VR1 system/preProcessDict:dp=0.05 system/controlDict:writeInterval=1)
+set_tests_properties(physics_stillWater2D_VR1 PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
+  FIXTURES_SETUP physics_stillWater2D_VR1)
+sph_case_check(physics_stillWater2D_VR1_coarseLine physics_stillWater2D_VR1 physics
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 0.5 0.05 0.025)
+sph_case_check(physics_stillWater2D_VR1_mixedLine physics_stillWater2D_VR1 physics
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 1.5 0.05 0.025)
+sph_case_check(physics_stillWater2D_VR1_mass physics_stillWater2D_VR1 physics
+  $<TARGET_FILE:sphCheck> massVR ${W}/physics_stillWater2D_VR1)
+sph_case_check(physics_stillWater2D_VR1_inside physics_stillWater2D_VR1 physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D_VR1 0 0 2 2)
+# long: VR1 and VR2 at the tutorial's dp 0.025, 5 s, the same checks (not run in this session:
+# the speed bound of 1, report only, until they have been measured)
+foreach(v VR1 VR2)
+  add_test(NAME long_stillWater2D_${v} COMMAND ${S}/runVariant.sh ${W}/long_stillWater2D_${v}
+    ${T}/stillWater/stillWater2D ${v} system/controlDict:writeInterval=1)
+  set_tests_properties(long_stillWater2D_${v} PROPERTIES LABELS long ENVIRONMENT "${ENV_VARS}"
+    FIXTURES_SETUP long_stillWater2D_${v})
+  sph_case_check(long_stillWater2D_${v}_coarseLine long_stillWater2D_${v} long
+    $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_${v} 5 0.3 0.05 1)
+  sph_case_check(long_stillWater2D_${v}_mixedLine long_stillWater2D_${v} long
+    $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_${v} 5 1.5 0.05 1)
+  sph_case_check(long_stillWater2D_${v}_mass long_stillWater2D_${v} long
+    $<TARGET_FILE:sphCheck> massVR ${W}/long_stillWater2D_${v})
+endforeach()

@@ -10,6 +10,10 @@
 //   sphCheck sideThrust CASE TIME CSV TOL            forces.csv's horizontal force vs rho0 g d^2 / 2
 //   sphCheck excluded CASE                           particles + excluded = initial count, ids agree
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
+//   sphCheck gap CASE TIME FLOOR XMIN XMAX MAXGAP    fluid-floor gap of the lowest row (2-D)
+//   sphCheck hydrostaticVR CASE TIME X TOL SPEEDFRAC as hydrostatic, for variable resolution (2-D)
+//   sphCheck massVR CASE                             total mass equal to round-off in every time folder
+//                                                    while particles split and merge (2-D)
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 
@@ -367,10 +371,137 @@ int identical(const fs::path& a, const fs::path& b) {
     return diff || A.info.time != Bs.info.time || A.info.step != Bs.info.step ? 1 : 0;
 }
 
+// The fluid-wall gap at rest over a floor at y = FLOOR: the lowest fluid particles of the
+// columns XMIN < x < XMAX (away from the side walls), their mean height above the floor minus
+// dp/2 (where the lattice puts the first row: the gap is 0 when the wall holds the fluid with
+// no extra repulsion). Passes when |gap| <= MAXGAP dp.
+int gap(const fs::path& caseDir, const std::string& time, double floorY, double xmin, double xmax, double maxGap) {
+    auto L = load<2>(caseDir / time / "state.h5");
+    const auto& P = L.P;
+    const double dp = attr(L.info, "dp");
+    const int nCols = int(std::ceil((xmax - xmin) / dp));
+    std::vector<double> lowest(nCols, 1e30);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0 || P.x[i][0] <= xmin || P.x[i][0] >= xmax) continue;
+        const int c = std::clamp(int((P.x[i][0] - xmin) / dp), 0, nCols - 1);
+        lowest[c] = std::min(lowest[c], P.x[i][1]);
+    }
+    double sum = 0, lo = 1e30, hi = -1e30;
+    int n = 0;
+    for (double y : lowest)
+        if (y < 1e29) {
+            sum += y - floorY;
+            lo = std::min(lo, y - floorY);
+            hi = std::max(hi, y - floorY);
+            ++n;
+        }
+    if (n == 0) throw std::runtime_error("no fluid particle between XMIN and XMAX");
+    const double mean = sum / n, g = mean - 0.5 * dp;
+    std::printf("gap: t = %s, %d columns, lowest fluid row %.5f m above the floor on average (min %.5f, max %.5f); "
+                "gap = mean - dp/2 = %.5f m = %.3f dp (limit %.2f dp)\n",
+                time.c_str(), n, mean, lo, hi, g, g / dp, maxGap);
+    return std::fabs(g) <= maxGap * dp ? 0 : 1;
+}
+
 int dimensionOf(const fs::path& caseDir) {
     for (const auto& tf : listTimeFolders(caseDir))
         if (fs::exists(tf.path / "state.h5")) return stateFileDimension(tf.path / "state.h5");
     throw std::runtime_error("no state.h5 in " + caseDir.string());
+}
+
+// hydrostatic for a variable-resolution state: each particle's own spacing
+// dp_i = (m_i/rho_i)^(1/2) (not the base dp) bounds the fluid (floor, side walls) and so the level
+// H = floor + volume / width; rows of the base dp. Also prints, per refinement level, the
+// particle count and the largest speed with its position.
+int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, double tol, double speedFrac) {
+    auto L = load<2>(caseDir / time / "state.h5");
+    const auto& P = L.P;
+    const double rho0 = attr(L.info, "rho0"), B = attr(L.info, "B"), gamma = attr(L.info, "gamma");
+    const double dp = attr(L.info, "dp"), h = attr(L.info, "h");
+    const double g = 9.81;
+    double floor = 1e30, xmin = 1e30, xmax = -1e30, vmax = 0, volume = 0;
+    struct LevelStat {
+        std::size_t n = 0;
+        double vmax = 0, x = 0, y = 0;
+    };
+    std::vector<LevelStat> levels;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        const double dpi = std::sqrt(P.mass[i] / P.rho[i]);
+        floor = std::min(floor, P.x[i][1] - 0.5 * dpi);
+        xmin = std::min(xmin, P.x[i][0] - 0.5 * dpi);
+        xmax = std::max(xmax, P.x[i][0] + 0.5 * dpi);
+        vmax = std::max(vmax, norm(P.v[i]));
+        volume += P.mass[i] / P.rho[i];
+        const std::size_t l = static_cast<std::size_t>(std::max<int>(P.level[i], 0));
+        if (levels.size() <= l) levels.resize(l + 1);
+        auto& st = levels[l];
+        ++st.n;
+        if (norm(P.v[i]) > st.vmax) {
+            st.vmax = norm(P.v[i]);
+            st.x = P.x[i][0];
+            st.y = P.x[i][1];
+        }
+    }
+    const double H = floor + volume / (xmax - xmin);
+    const int rows = int((H - floor) / dp) + 2;
+    std::vector<double> sumP(rows, 0), sumZ(rows, 0);
+    std::vector<int> count(rows, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0 || std::fabs(P.x[i][0] - X) > 2 * dp) continue;
+        const int k = std::clamp(int((P.x[i][1] - floor) / dp), 0, rows - 1);
+        sumP[k] += B * (std::pow(P.rho[i] / rho0, gamma) - 1);
+        sumZ[k] += P.x[i][1];
+        ++count[k];
+    }
+    int failures = 0, checked = 0;
+    double worst = 0;
+    std::printf("hydrostaticVR: t = %s, step %lld, level from the volume H = %.4f m, floor %.4f m, column x = %.3f +- %.3f m\n",
+                time.c_str(), (long long)L.info.step, H, floor, X, 2 * dp);
+    for (std::size_t l = 0; l < levels.size(); ++l)
+        std::printf("  level %zu: %zu fluid particles, largest speed %.4g m/s at (%.3f, %.3f)\n", l, levels[l].n,
+                    levels[l].vmax, levels[l].x, levels[l].y);
+    std::printf("  %8s %4s %12s %12s %8s\n", "z [m]", "n", "p [Pa]", "rho g(H-z)", "error");
+    for (int k = 0; k < rows; ++k) {
+        if (!count[k]) continue;
+        const double z = sumZ[k] / count[k], p = sumP[k] / count[k];
+        if (z >= H - 2 * h) continue;
+        const double ref = rho0 * g * (H - z), err = std::fabs(p - ref) / ref;
+        worst = std::max(worst, err);
+        ++checked;
+        if (err > tol) ++failures;
+        std::printf("  %8.4f %4d %12.1f %12.1f %7.2f%%%s\n", z, count[k], p, ref, 100 * err,
+                    err > tol ? "  <-- over tolerance" : "");
+    }
+    const double vRef = std::sqrt(g * (H - floor));
+    std::printf("  %d rows: worst pressure error %.2f %% (tolerance %.1f %%); largest fluid speed %.4g m/s = %.3f %% of "
+                "sqrt(g H) (limit %.1f %%)\n",
+                checked, 100 * worst, 100 * tol, vmax, 100 * vmax / vRef, 100 * speedFrac);
+    if (vmax > speedFrac * vRef) ++failures;
+    return failures || checked < 5 ? 1 : 0;
+}
+
+// Splitting and coalescing conserve mass exactly but change particle counts and ids: the total
+// mass (summed in id order, so the sum does not depend on the memory order) must agree with the
+// first folder's to 1e-12 relative (round-off of sums over 10^4 particles).
+int massVR(const fs::path& caseDir) {
+    double m0 = 0;
+    int folders = 0, failures = 0;
+    for (const auto& tf : listTimeFolders(caseDir)) {
+        if (!fs::exists(tf.path / "state.h5")) continue;
+        auto L = load<2>(tf.path / "state.h5");
+        std::vector<std::pair<std::int64_t, double>> byId;
+        for (std::size_t i = 0; i < L.P.size(); ++i) byId.emplace_back(L.P.id[i], L.P.mass[i]);
+        std::sort(byId.begin(), byId.end());
+        double m = 0;
+        for (const auto& e : byId) m += e.second;
+        if (folders++ == 0) m0 = m;
+        const bool bad = std::fabs(m - m0) > 1e-12 * m0;
+        failures += bad;
+        std::printf("  t = %g: %zu particles, mass %.15g kg%s\n", tf.time, byId.size(), m, bad ? "  <-- differs" : "");
+    }
+    std::printf("massVR: %d time folders, %d differ from %.15g kg by more than 1e-12\n", folders, failures, m0);
+    return failures || folders < 2 ? 1 : 0;
 }
 
 } // namespace
@@ -398,6 +529,11 @@ int main(int argc, char** argv) {
                                              : tankForce<3>(argv[2], argv[3], argv[4], std::stod(argv[5]));
         if (cmd == "excluded" && argc == 3)
             return dimensionOf(argv[2]) == 2 ? excluded<2>(argv[2]) : excluded<3>(argv[2]);
+        if (cmd == "gap" && argc == 8)
+            return gap(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]), std::stod(argv[7]));
+        if (cmd == "massVR" && argc == 3) return massVR(argv[2]);
+        if (cmd == "hydrostaticVR" && argc == 7)
+            return hydrostaticVR(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
         if (cmd == "identical" && argc == 4)
             return stateFileDimension(argv[2]) == 2 ? identical<2>(argv[2], argv[3]) : identical<3>(argv[2], argv[3]);
         std::cerr << "usage: see the header of tests/cases/sphCheck.cpp\n";

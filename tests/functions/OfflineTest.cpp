@@ -187,10 +187,14 @@ TEST(Offline, DictFileWithSurgeFrontAndReference) {
     const auto defs = readFunctionDict(dir / "system" / "extraFunctions", 2, dir);
     ASSERT_EQ(defs.size(), 2u);
     EXPECT_EQ(defs[0].spec.type, "surgeFront");
-    ASSERT_TRUE(defs[0].reference);
-    EXPECT_EQ(defs[0].reference->file, "constant/experiments/front.txt");
-    EXPECT_EQ(defs[0].reference->columns, (std::vector<int>{0, 1}));
-    EXPECT_FALSE(defs[1].reference);
+    const auto& ref = defs[0].spec.reference;
+    EXPECT_EQ(ref.file, "constant/experiments/front.txt");
+    EXPECT_EQ(ref.timeColumn, 0);
+    EXPECT_EQ(ref.columns, (std::vector<int>{1}));
+    EXPECT_EQ(ref.series, (std::vector<int>{-1}));       // list form: the first panel
+    EXPECT_EQ(ref.labels, (std::vector<std::string>{"front"}));
+    EXPECT_EQ(ref.field, "x");
+    EXPECT_TRUE(defs[1].spec.reference.file.empty());
 
     OfflineRequest r;
     r.caseDir = dir;

@@ -123,7 +123,7 @@ TEST(Probes, BucketGridGivesTheBruteForceSums) {
         SampleInput<2> in(P, ctx);
         for (int q = 0; q < 50; ++q) {
             const Vec<2> x{{u(gen) * 2.2 - 0.1, u(gen) * 1.2 - 0.1}};
-            double S = 0, p = 0, ux = 0, lvl = 0;
+            double S = 0, p = 0, ux = 0, lvl = 0, hs = 0;
             for (std::size_t j = 0; j < P.size(); ++j) {
                 if (P.type[j] != 0) continue;
                 const double w = in.kernel.W(norm(x - P.x[j]), P.h[j]) * P.mass[j] / P.rho[j];
@@ -131,6 +131,7 @@ TEST(Probes, BucketGridGivesTheBruteForceSums) {
                 p += w * in.pressure(P.rho[j]);
                 ux += w * P.v[j][0];
                 lvl += w * P.level[j];
+                hs += w * P.h[j];
             }
             const ProbeValues v = interpolateProbe(in, x);
             EXPECT_NEAR(v.shepard, S, 1e-12 * std::max(1.0, S));
@@ -138,6 +139,7 @@ TEST(Probes, BucketGridGivesTheBruteForceSums) {
                 EXPECT_NEAR(v.p, p / S, 1e-9 * std::fabs(p / S) + 1e-9);
                 EXPECT_NEAR(v.U[0], ux / S, 1e-12);
                 EXPECT_NEAR(v.level, lvl / S, 1e-12);
+                EXPECT_NEAR(v.h, hs / S, 1e-14);     // h in [0.02, 0.05]: round-off of a weighted mean
             } else {
                 EXPECT_TRUE(std::isnan(v.p));
             }

@@ -563,12 +563,30 @@ TEST_F(CaseDictionariesTest, TopLevelNotAMapping) {
     expectBad("system/controlDict", 0, "", {"empty file"});
 }
 
-// 14. bodies / motions: refused clearly
-TEST_F(CaseDictionariesTest, BodiesAndMotionsNotSupportedYet) {
+// 14. bodies are read (issue 3); motions are refused clearly
+TEST_F(CaseDictionariesTest, BodiesReadAndMotionsNotSupportedYet) {
     write("system/preProcessDict",
           std::string(kPreProcess2D) +
               "bodies:\n  cylinder: {type: floating, density: 1200, circle: {centre: [1, 2], radius: 0.5}}\n");
-    expectBad("system/preProcessDict", 9, "bodies", {"not supported yet", "does not implement"});
+    {
+        const PreProcessSettings pp = *readCase(dir, true, true).preProcess;
+        ASSERT_EQ(pp.bodies.size(), 1u);
+        EXPECT_EQ(pp.bodies[0].name, "cylinder");
+        EXPECT_EQ(pp.bodies[0].motion, BodyMotion::floating);
+        EXPECT_EQ(pp.bodies[0].density, 1200);
+        EXPECT_EQ(pp.bodies[0].kind, "circle");
+        EXPECT_EQ(pp.bodies[0].centre, (Vector3{1, 2, 0}));
+        EXPECT_EQ(pp.bodies[0].radius, 0.5);
+        EXPECT_EQ(pp.bodies[0].line, 10);
+    }
+    write("system/preProcessDict",
+          std::string(kPreProcess2D) +
+              "bodies:\n  ball: {type: floating, density: 1200, sphere: {centre: [1, 2], radius: 0.5}}\n");
+    expectBad("system/preProcessDict", 10, "bodies.ball.sphere", {"'sphere' is a 3-D geometry"});
+    write("system/preProcessDict",
+          std::string(kPreProcess2D) +
+              "bodies:\n  b: {type: sinking, density: 1200, circle: {centre: [1, 2], radius: 0.5}}\n");
+    expectBad("system/preProcessDict", 10, "bodies.b.type", {"floating", "fixed", "moving"});
     write("system/preProcessDict",
           std::string(kPreProcess2D) + "motions:\n  piston: {patch: paddle, type: sinusoidal}\n");
     expectBad("system/preProcessDict", 9, "motions", {"not supported yet"});
@@ -625,6 +643,32 @@ TEST_F(CaseDictionariesTest, BadGeometryEntries) {
     expectBad("system/preProcessDict", 5, "walls.obstacle.box", {"exactly one geometry"});
     write("system/preProcessDict", replaced(kPreProcess2D, "obstacle.stl}", "missing.stl}"));
     expectBad("system/preProcessDict", 5, "walls.obstacle.stl", {"existing surface file", "missing.stl"});
+    // Primitives, transforms and 2-D point lists (issue 3).
+    write("system/preProcessDict",
+          replaced(kPreProcess2D, "{stl: constant/triSurface/obstacle.stl}",
+                   "{stl: constant/triSurface/obstacle.stl, slice: {z: 0.5}, scale: 0.001, "
+                   "translate: [1, 0], rotate: {angle: 30}}"));
+    {
+        const WallSpec w = readCase(dir, true, true).preProcess->walls[1];
+        EXPECT_TRUE(w.sliceGiven);
+        EXPECT_EQ(w.sliceZ, 0.5);
+        EXPECT_EQ(w.scale, 0.001);
+        EXPECT_EQ(w.translate, (Vector3{1, 0, 0}));
+        EXPECT_EQ(w.rotateAxis, (Vector3{0, 0, 1}));
+        EXPECT_EQ(w.rotateAngle, 30);
+    }
+    write("system/preProcessDict",
+          replaced(kPreProcess2D, "{stl: constant/triSurface/obstacle.stl}", "{polygon: [[0, 0], [1, 0]]}"));
+    expectBad("system/preProcessDict", 5, "walls.obstacle.polygon", {"at least 3 points"});
+    write("system/preProcessDict",
+          replaced(kPreProcess2D, "{stl: constant/triSurface/obstacle.stl}", "{polyline: [[0, 0], [1, 0.5]]}"));
+    EXPECT_EQ(readCase(dir, true, true).preProcess->walls[1].points.size(), 2u);
+    write("system/preProcessDict",
+          replaced(kPreProcess2D, "{stl: constant/triSurface/obstacle.stl}",
+                   "{stl: constant/triSurface/obstacle.stl, open: top}"));
+    expectBad("system/preProcessDict", 5, "walls.obstacle.open", {"only valid with a box wall"});
+    write("system/preProcessDict", replaced(kPreProcess2D, "{fillBelow: 0.3}", "{fillBelow: 0.3, scale: 2}"));
+    expectBad("system/preProcessDict", 8, "fluid.layer.scale", {"does not apply to fillBelow"});
     write("system/preProcessDict", kPreProcess2D);
     write("system/controlDict", replaced(kControl2D, "type: forces", "type: force"));
     expectBad("system/controlDict", 22, "functions.obstacleForces.type",
@@ -671,20 +715,23 @@ TEST_F(CaseDictionariesTest, StandaloneReaderUsesPathAsGiven) {
 
 } // namespace
 
-// Names of the contract that this version does not implement are refused, never ignored.
-TEST(CaseDictionariesUnimplemented, BoundaryOtherThanDbcIsRefused) {
+// Names of the contract that this version does not implement are refused, never ignored;
+// lust is accepted (boundary conditions: docs/boundary-conditions.md).
+TEST(CaseDictionariesUnimplemented, BoundaryIntegralIsRefusedLustAccepted) {
     const auto dir = std::filesystem::temp_directory_path() / ("sph_unimpl_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto file = dir / "sphSchemes";
-    std::ofstream(file) << "kernel: wendlandC2\nboundary: lust\n";
+    std::ofstream(file) << "kernel: wendlandC2\nboundary: integral\n";
     try {
         sph::readSchemes(file);
-        ADD_FAILURE() << "lust accepted";
+        ADD_FAILURE() << "integral accepted";
     } catch (const sph::InputError& e) {
         const std::string m = e.what();
         EXPECT_NE(m.find(file.string() + ":2"), std::string::npos) << m;
         EXPECT_NE(m.find("boundary"), std::string::npos) << m;
         EXPECT_NE(m.find("not implemented"), std::string::npos) << m;
     }
+    std::ofstream(file) << "kernel: wendlandC2\nboundary: lust\n";
+    EXPECT_EQ(sph::readSchemes(file).boundary, sph::BoundaryType::lust);
     std::filesystem::remove_all(dir);
 }

@@ -197,3 +197,33 @@ TEST_F(VtpWriterTest, Errors) {
     for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename());
     EXPECT_EQ(left, std::vector<std::string>{"blocker"});
 }
+
+// sphPreProcess's wallNormal / wallDistance arrays: extra point arrays after the standard ones.
+TEST_F(VtpWriterTest, ExtraPointArrays) {
+    std::vector<Real> p;
+    ParticleSet<3> ps = someParticles<3>(9, p);
+    std::vector<VtpPointArray> extra(2);
+    extra[0].name = "wallNormal";
+    extra[0].components = 3;
+    extra[1].name = "wallDistance";
+    for (std::size_t i = 0; i < 9; ++i) {
+        for (int k = 0; k < 3; ++k) extra[0].values.push_back(k == int(i % 3) ? 1.0 : 0.0);
+        extra[1].values.push_back(0.01 * double(i));
+    }
+    writeParticlesVtp<3>(dir / "particles.vtp", ps, p, extra);
+    ReadBack rb(dir / "particles.vtp");
+    ASSERT_EQ(rb.poly->GetNumberOfPoints(), 9);
+    EXPECT_EQ(rb.poly->GetPointData()->GetNumberOfArrays(), 10);
+    ASSERT_NE(rb.array("wallNormal"), nullptr);
+    ASSERT_NE(rb.array("wallDistance"), nullptr);
+    EXPECT_EQ(rb.array("wallNormal")->GetNumberOfComponents(), 3);
+    for (vtkIdType i = 0; i < 9; ++i) {
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(rb.array("wallNormal")->GetComponent(i, k), k == int(i % 3) ? 1.0 : 0.0);
+        EXPECT_FLOAT_EQ(rb.array("wallDistance")->GetComponent(i, 0), 0.01 * double(i));
+        double x[3];
+        rb.poly->GetPoint(i, x);
+        EXPECT_EQ(x[0], ps.x[std::size_t(i)][0]);   // the points still follow the extra blocks
+    }
+    extra[1].values.pop_back();
+    EXPECT_THROW(writeParticlesVtp<3>(dir / "particles.vtp", ps, p, extra), RunError);
+}

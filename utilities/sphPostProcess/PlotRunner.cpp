@@ -1,6 +1,9 @@
 #include "PlotRunner.h"
 
 #include <cstdlib>
+#include <iomanip>
+#include <sstream>
+#include <type_traits>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <system_error>
@@ -32,14 +35,37 @@ fs::path findPlotScript(const char* argv0) {
 }
 
 int runPlotScript(const fs::path& script, const PlotRequest& r) {
-    std::vector<std::string> args = {"python3", script.string(), r.seriesDir.string(), "--title", r.title};
+    std::vector<std::string> args = {"python3", script.string()};
+    if (r.cases.empty()) {
+        args.push_back(r.seriesDir.string());
+    } else {
+        for (const auto& [label, dir] : r.cases) args.insert(args.end(), {"--case", label, dir.string()});
+        args.insert(args.end(), {"--out", r.outDir.string()});
+        if (!r.png) args.push_back("--no-png");
+    }
+    args.insert(args.end(), {"--title", r.title});
     if (!r.referenceFile.empty()) {
-        std::string cols;
-        for (int c : r.referenceColumns) {
-            if (!cols.empty()) cols += ',';
-            cols += std::to_string(c);
+        const auto& ref = r.reference;
+        auto joined = [](const auto& v) {
+            std::string s;
+            for (const auto& x : v) {
+                if (!s.empty()) s += ',';
+                if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::string>) s += x;
+                else s += std::to_string(x);
+            }
+            return s;
+        };
+        std::vector<int> cols{ref.timeColumn};
+        cols.insert(cols.end(), ref.columns.begin(), ref.columns.end());
+        args.insert(args.end(), {"--reference", r.referenceFile.string(), "--columns", joined(cols)});
+        if (!ref.series.empty()) args.insert(args.end(), {"--series", joined(ref.series)});
+        if (!ref.labels.empty()) args.insert(args.end(), {"--labels", joined(ref.labels)});
+        if (!ref.field.empty()) args.insert(args.end(), {"--field", ref.field});
+        if (ref.window.size() == 2) {
+            std::ostringstream w;
+            w << std::setprecision(17) << ref.window[0] << ':' << ref.window[1];
+            args.insert(args.end(), {"--window", w.str()});
         }
-        args.insert(args.end(), {"--reference", r.referenceFile.string(), "--columns", cols});
     }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

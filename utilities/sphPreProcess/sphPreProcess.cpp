@@ -8,10 +8,18 @@
 #include "core/InputError.h"
 #include "geometry/InitialParticles.h"
 #include "io/Banner.h"
+#include "io/BoundaryParticlesFile.h"
 #include "io/CaseDictionaries.h"
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 #include "io/VtpWriter.h"
+// ---- BEGIN boundary elements and bodies: includes (BE helper) ----
+#include "bodies/BodyMassProperties.h"
+#include "geometry/BoundaryElements.h"
+#include "geometry/CaseSurfaces.h"
+#include "io/BodiesFile.h"
+#include "io/BoundaryElementsFile.h"
+// ---- END boundary elements and bodies: includes ----
 
 #include <chrono>
 #include <cstring>
@@ -19,6 +27,8 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+
+#include <sys/resource.h>
 
 #ifndef SPH_VERSION
 #define SPH_VERSION "unknown"
@@ -75,6 +85,7 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
     geometry::BuildOptions options;
     options.preProcessFile = (caseDir / "system" / "preProcessDict").string();
     options.physicalPropertiesFile = (caseDir / "constant" / "physicalProperties").string();
+    options.caseDir = caseDir;
 
     const geometry::InitialParticles<D> r =
         geometry::buildInitialParticles<D>(*cs.preProcess, cs.physics, cs.schemes, options);
@@ -109,15 +120,16 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
     for (int k = 0; k < D; ++k) os << (k ? " " : "") << r.latticeOrigin[k];
     os << ")\n";
     for (const geometry::EntryCount& e : r.entries) {
-        os << "    " << (e.wall ? "wall  " : "fluid ") << std::left << std::setw(14) << e.name
+        os << "    " << (e.wall ? "wall  " : (e.body ? "body  " : "fluid ")) << std::left << std::setw(14) << e.name
            << std::right << std::setw(10) << e.count << " particles  (" << e.kind;
         if (e.alreadyFilled) os << ", " << e.alreadyFilled << " points filled by earlier entries";
-        if (e.clipped) os << ", " << e.clipped << " points in walls or outside";
+        if (e.clipped) os << ", " << e.clipped << (e.body ? " points in walls" : " points in walls or outside");
         os << ")\n";
     }
     const std::size_t n = r.particles.size();
     os << "    walls            " << r.nWall << "\n"
        << "    fluid            " << r.nFluid << "\n"
+       << "    bodies           " << r.nBody << "\n"
        << "    total            " << n << "\n"
        << "    domain           min " << vec(r.domain.min, D) << " max " << vec(r.domain.max, D)
        << (r.domainGiven ? "" : " (walls' bounds grown by the support radius)") << "\n\n";
@@ -157,6 +169,7 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
                     {"nWallLayers", double(r.nLayers)},
                     {"nWall", double(r.nWall)},
                     {"nFluid", double(r.nFluid)},
+                    {"nBody", double(r.nBody)},
                     {"domainMinX", r.domain.min[0]},
                     {"domainMinY", r.domain.min[1]},
                     {"domainMinZ", D == 3 ? r.domain.min[2] : 0.0},
@@ -189,12 +202,120 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
         info.strings["wallPatches"] = patches.str();
     }
 
+    // ---- BEGIN boundary elements and bodies (BE helper; docs/preprocessing.md, "Boundary
+    // elements and bodies") ----
+    // Built from the case's surfaces (geometry/CaseSurfaces.h; box tanks by
+    // geometry/BoundaryElements.h) before anything is written, so a bad body surface leaves
+    // the case untouched; written first: constant/boundaryElements (+ .vtp), constant/bodies.
+    {
+        const double dpBE = cs.preProcess->dp;
+        const geometry::CaseSurfaces surfaces = geometry::buildCaseSurfaces(*cs.preProcess, D, caseDir);
+        BoundaryElementSet<D> elements;
+        for (const WallSpec& w : cs.preProcess->walls) {
+            if (w.kind == "box") {
+                Vec<D> lo, hi;
+                for (int k = 0; k < D; ++k) {
+                    lo[k] = w.box.min[k];
+                    hi[k] = w.box.max[k];
+                }
+                geometry::appendBoxTankElements<D>(w.name, lo, hi, w.openFaces, dpBE, elements);
+            } else if constexpr (D == 3) {
+                for (const geometry::TriangleSurface& t : surfaces.walls3)
+                    if (t.name == w.name) geometry::appendSurfaceElements(t, dpBE, elements);
+            } else {
+                for (const geometry::Polyline2D& l : surfaces.walls2)
+                    if (l.name == w.name) geometry::appendPolylineElements(l, dpBE, elements);
+            }
+        }
+        std::vector<NamedBody> bodies;
+        for (const BodySpec& b : cs.preProcess->bodies) {
+            std::vector<BodyMassProperties> parts;
+            if constexpr (D == 3) {
+                for (const geometry::TriangleSurface& t : surfaces.bodies3)
+                    if (t.name == b.name) parts.push_back(bodyMassProperties3(b.name, t.points, t.triangles, b.density));
+            } else {
+                for (const geometry::Polyline2D& l : surfaces.bodies2) {
+                    if (l.name != b.name) continue;
+                    if (!l.closed) throw RunError("body '" + b.name + "': its outline is not closed");
+                    parts.push_back(bodyMassProperties2(b.name, l.points, b.density));
+                }
+            }
+            if (parts.empty()) throw RunError("body '" + b.name + "': no closed surface to compute its mass from");
+            bodies.push_back({b.name, combineBodyMassProperties(parts)});
+        }
+        const fs::path elementsFile = caseDir / "constant" / "boundaryElements";
+        writeBoundaryElements<D>(elementsFile, elements);
+        writeBoundaryElementsVtp<D>(caseDir / "constant" / "boundaryElements.vtp", elements);
+        writeBodiesFile(caseDir / "constant" / "bodies", D, bodies);
+
+        os << "Boundary elements (INTEGRAL)\n";
+        std::vector<std::size_t> count(elements.patches.size(), 0);
+        std::vector<double> area(elements.patches.size(), 0.0);
+        for (std::size_t i = 0; i < elements.size(); ++i) {
+            ++count[std::size_t(elements.patch[i])];
+            area[std::size_t(elements.patch[i])] += elements.area[i];
+        }
+        for (std::size_t p = 0; p < elements.patches.size(); ++p)
+            os << "    " << std::left << std::setw(16) << elements.patches[p] << std::right << std::setw(10)
+               << count[p] << (D == 2 ? " segments, length " : " triangles, area ") << area[p] << "\n";
+        os << "    total            " << elements.size() << " elements of at most dp = " << dpBE << " -> "
+           << elementsFile.string() << " (+ .vtp)\n\n";
+        if (!bodies.empty()) {
+            os << "Bodies (mass properties" << (D == 2 ? " per unit depth" : "") << ", of the tessellated surface)\n";
+            for (std::size_t ib = 0; ib < bodies.size(); ++ib) {
+                const NamedBody& b = bodies[ib];
+                const BodyMassProperties& m = b.properties;
+                os << "    " << b.name << ": density " << m.density << ", " << (D == 2 ? "area " : "volume ")
+                   << m.volume << ", mass " << m.mass << ", centre " << vec({m.centre[0], m.centre[1], m.centre[2]}, D);
+                // Curved primitives: how far the tessellation is from the exact shape.
+                const BodySpec& spec = cs.preProcess->bodies[ib];
+                const double pi = 3.14159265358979323846, r = spec.radius;
+                double exact = 0;
+                if (spec.kind == "sphere") exact = D == 3 ? 4.0 / 3 * pi * r * r * r : pi * r * r;
+                if (spec.kind == "circle") exact = pi * r * r;
+                if (spec.kind == "cylinder" && D == 3) {
+                    double L2 = 0;
+                    for (int k = 0; k < 3; ++k) L2 += (spec.point2[k] - spec.point1[k]) * (spec.point2[k] - spec.point1[k]);
+                    exact = pi * r * r * std::sqrt(L2);
+                }
+                if (exact > 0)
+                    os << " (exact " << spec.kind << ": " << exact << ", " << std::showpos
+                       << 100 * (m.volume / exact - 1) << std::noshowpos << " %)";
+                os << "\n        inertia about the centre ";
+                if (D == 2) {
+                    os << "Izz " << m.inertia[2][2];
+                } else {
+                    for (int i = 0; i < 3; ++i)
+                        os << (i ? " " : "") << "(" << m.inertia[i][0] << " " << m.inertia[i][1] << " "
+                           << m.inertia[i][2] << ")";
+                }
+                os << "\n";
+            }
+            os << "    -> " << (caseDir / "constant" / "bodies").string() << "\n\n";
+        }
+    }
+    // ---- END boundary elements and bodies ----
+
     // A 0/ folder made here is removed again if writing fails; the io functions write to a
     // temporary name and rename, so existing files are replaced whole or not at all.
+    // wallNormal / wallDistance point arrays: the boundary data of the wall particles
+    // (ids 0..nWall-1 come first), zero for fluid and body particles.
+    std::vector<VtpPointArray> wallArrays(2);
+    wallArrays[0].name = "wallNormal";
+    wallArrays[0].components = 3;
+    wallArrays[0].values.assign(3 * n, 0.0);
+    wallArrays[1].name = "wallDistance";
+    wallArrays[1].values.assign(n, 0.0);
+    for (std::size_t i = 0; i < r.boundary.size(); ++i) {
+        for (int k = 0; k < D; ++k) wallArrays[0].values[3 * i + k] = r.boundary.normal[i][k];
+        wallArrays[1].values[i] = r.boundary.distance[i];
+    }
+    const fs::path boundaryFile = caseDir / "constant" / "boundaryParticles.h5";
     const bool madeZero = fs::create_directories(zero);
     try {
         writeStateFile<D>(zero / "state.h5", r.particles, info);
-        writeParticlesVtp<D>(zero / "particles.vtp", r.particles, r.p);
+        writeParticlesVtp<D>(zero / "particles.vtp", r.particles, r.p, wallArrays);
+        writeBoundaryParticles<D>(boundaryFile, r.boundary);
         writePvd(caseDir);
     } catch (...) {
         if (madeZero) fs::remove_all(zero, ec);
@@ -204,13 +325,17 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
     os << "Writing\n"
        << "    " << (zero / "state.h5").string() << "\n"
        << "    " << (zero / "particles.vtp").string() << "\n"
+       << "    " << boundaryFile.string() << " (" << r.boundary.size() << " wall normals)\n"
        << "    " << pvdName(caseDir).string() << "\n\n";
 
+    for (const std::string& w : r.notes) os << "--> sphPreProcess note: " << w << "\n";
     for (const std::string& w : warnings) os << "--> sphPreProcess warning: " << w << "\n";
     if (!warnings.empty()) os << "\n";
+    struct rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
     os << std::fixed << std::setprecision(3) << "ExecutionTime = " << seconds(start, Clock::now())
        << " s  (build " << seconds(start, built) << " s, write " << seconds(built, written)
-       << " s)\n\nEnd\n";
+       << " s)  peak memory " << megabytes(double(usage.ru_maxrss) * 1024.0) << "\n\nEnd\n";
     return 0;
 }
 

@@ -1,0 +1,56 @@
+#pragma once
+// The adapt step of a variable-resolution run (docs/variable-resolution.md): after each time
+// step, every fluid particle compares its level with the target level of the refinement
+// regions at its position,
+//   level < target(x, t, 0)               -> split (ParticleSplitting.h), one level per call;
+//   level > target(x, t, hysteresisMargin) -> candidate for coalescing (ParticleCoalescing.h),
+// so a particle splits as soon as it enters a region but coalesces only once it is more than
+// hysteresisMargin outside every region of its level: a particle oscillating across a region
+// edge by less than the margin does not split and merge back and forth. The margin is one
+// kernel support of the base resolution (2 h0 for the Wendland kernel).
+// New ids are one above the largest id in the set or among the excluded particles, recomputed
+// at each call, so a restarted run numbers its particles as the uninterrupted one.
+
+#include "adaptivity/ParticleCoalescing.h"
+#include "adaptivity/ParticleSplitting.h"
+#include "adaptivity/RefinementRegions.h"
+#include "core/ParticleSet.h"
+#include "core/Settings.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+struct AdaptCounts {
+    std::size_t splits = 0;   // mothers split
+    std::size_t merges = 0;   // pairs merged
+};
+
+template <int D>
+class ResolutionAdapter {
+public:
+    // h0, support0: base smoothing length and kernel support; baseMass: nominal level-0 mass.
+    ResolutionAdapter(const RefinementSettings& settings, KernelType kernel, Real h0, Real support0, Real baseMass);
+
+    // One adapt pass at time t. excludedIds: ids no longer in P that must not be reused.
+    AdaptCounts adapt(ParticleSet<D>& P, Real t, const std::vector<std::int64_t>& excludedIds);
+
+    const SplittingPlan& plan() const { return plan_; }
+    Real hysteresisMargin() const { return margin_; }
+    int maxLevel() const { return maxLevel_; }
+    const RefinementRegions<D>& regions() const { return regions_; }
+    // Particle count per level 0..maxLevel (fluid), for the log.
+    std::vector<std::size_t> levelCounts(const ParticleSet<D>& P) const;
+
+private:
+    RefinementRegions<D> regions_;
+    SplittingPlan plan_;
+    CoalescingOptions coalescing_;
+    bool coalesce_;
+    int maxLevel_;
+    Real margin_;
+    std::vector<std::uint8_t> flag_;
+};
+
+} // namespace sph

@@ -1,0 +1,105 @@
+#pragma once
+// LUST's contribution to the momentum and continuity equations of one fluid particle i
+// (the seed talk, part 2; Fourtakas, Vacondio & Rogers):
+//   dv_i/dt   += - sum_k m_k ((p_i + p_k)/(rho_i rho_k) + Pi_ik) grad_i W_ik
+//   drho_i/dt +=   sum_k m_k (v_i - v_k) . grad_i W_ik
+// over the stencil points k (boundary/LustStencil.h) inside the support that lie in the solid,
+// phi(x_k) < 0 (boundary/WallDistanceField.h); the ones on the fluid side are discarded.
+// Each kept k has
+//   rho_k = max(rho_i + rho0 [(1 + rho0 g . (x_k - x_i) / B)^(1/gamma) - 1], rho0)
+//           the talk's hydrostatic correction, rho0 [(rho0 g_z x_ik . n / B + 1)^(1/7) - 1], written
+//           with the gravity vector g (so it holds on side and sloping walls too; on a floor,
+//           n = -g/|g|, it is the talk's term with x_ik = x_i - x_k); never below rho0, as DBC
+//           wall particles (a wall above the free surface pulls no fluid to it);
+//   p_k   = B ((rho_k/rho0)^gamma - 1)          Tait equation of state
+//   m_k   = rho_k dp^D
+//   v_k   = -(d_k / d_i) v_i                    Takeda et al. (1994) anti-symmetric mirror
+// for a fixed wall (u_v = 0), with d_i = phi(x_i) the fluid particle's distance to the wall and
+// d_k = -phi(x_k) the fictitious particle's depth in the solid: the velocity is extrapolated
+// linearly through zero at the wall, the talk's u_k = (u_i - u_v)(x_vk . n)/(x_iv . n) - u_v with
+// x_vk = x_k - x_v. A particle that has come closer to the wall than dMin (dp/4), or crossed it,
+// uses d_i = dMin: the ratio stays bounded (at most support/dMin, about 10 for h/dp = 1.3).
+// The pair terms are the fluid-fluid ones (pressure, the case's viscosity policy); density
+// diffusion is not applied to fictitious pairs: rho_k - rho_i is the hydrostatic difference,
+// which the Fourtakas term does not diffuse anyway, and a Molteni term would only pull i
+// towards a value derived from i itself.
+
+#include "boundary/WallModes.h"
+#include "physics/PairContext.h"
+#include "physics/TaitEquationOfState.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+inline constexpr int kLustBatch = 64;
+
+// The centre of i's stencil: the case-lattice point nearest to x_i.
+template <int D>
+SPH_HOST_DEVICE inline Vec<D> lustCentre(const LustInput<D>& L, const Vec<D>& xi) {
+    Vec<D> c;
+    for (int k = 0; k < D; ++k) c[k] = L.anchor[k] + L.dp * std::nearbyint((xi[k] - L.anchor[k]) / L.dp);
+    return c;
+}
+
+// rho_k from rho_i and x_ik = x_i - x_k. eps = rho0 g . (x_k - x_i) / B is of order 1e-3 over a
+// support (7 g support / c0^2), so the third-order Taylor series of rho0 [(1 + eps)^(1/gamma) - 1]
+// is exact to 0.03 eps^4 rho0 (1e-10 rho0 for eps = 7e-3) and saves a pow() per fictitious
+// particle.
+template <int D>
+SPH_HOST_DEVICE inline Real lustDensity(const LustInput<D>& L, Real rhoi, const Vec<D>& xik) {
+    const Real e = -L.rho0OverB * dot(L.gravity, xik);
+    const Real g = L.invGamma;
+    const Real r = rhoi + L.rho0 * e * g * (1 + Real(0.5) * (g - 1) * e * (1 + (g - 2) * e / 3));
+    return r > L.rho0 ? r : L.rho0;
+}
+
+template <int D, class Kernel, class Viscosity>
+SPH_HOST_DEVICE inline void addLustFictitious(const LustInput<D>& L, std::size_t i, const Kernel& kernel,
+                                              const Viscosity& visc, const TaitEquationOfState& eos, Real eta2,
+                                              Real h, const Vec<D>& xi, const Vec<D>& vi, Real rhoi, Real pi, Real ci,
+                                              Vec<D>& acc, Real& drho, Real& muI) {
+    Vec<D> a = Vec<D>::zero();
+    const Real di = L.field->value(xi);
+    if (di < L.nearWall) {
+        const Real invDi = 1 / std::max(di, L.dMin);
+        const Vec<D> centre = lustCentre(L, xi);
+        int kept[kLustBatch];
+        Real phiK[kLustBatch];
+        for (int q0 = 0; q0 < L.count; q0 += kLustBatch) {
+            const int q1 = std::min(L.count, q0 + kLustBatch);
+            // branch-free compaction of the stencil points inside the support and in the solid
+            int nk = 0;
+            for (int q = q0; q < q1; ++q) {
+                const Vec<D> xk = centre + L.offset[q];
+                const Real phi = L.field->value(xk);
+                const Real r2 = norm2(xi - xk);
+                kept[nk] = q;
+                phiK[nk] = phi;
+                nk += (phi < 0) & (r2 < L.support2) & (r2 > L.selfR2);
+            }
+            for (int t = 0; t < nk; ++t) {
+                const Vec<D> xik = xi - (centre + L.offset[kept[t]]);
+                const Real rhok = lustDensity(L, rhoi, xik);
+                const Real pk = eos.pressure(rhok);
+                const Real ck = eos.soundSpeed(rhok);
+                const Real mk = rhok * L.volume;
+                const Vec<D> vk = (phiK[t] * invDi) * vi;   // phi_k < 0: -(d_k/d_i) v_i
+                const Real r2 = norm2(xik);
+                const Real F = kernel.F(std::sqrt(r2));
+                const Vec<D> vik = vi - vk;
+                const Real vDotX = dot(vik, xik);
+                drho += mk * vDotX * F;
+                PairContext<D> c{xik, vik, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rhok, ci, ck, mk};
+                a -= (mk * (pi + pk) / (rhoi * rhok) * F) * xik;
+                visc.addAcceleration(c, a);
+                muI = std::max(muI, std::fabs(h * vDotX * c.invR2Eta2));
+            }
+        }
+    }
+    acc += a;
+    L.wallAcc[i] = a;
+}
+
+} // namespace sph

@@ -1,0 +1,308 @@
+// LUST (boundary/): the signed-distance grid, the stencil a fluid particle keeps next to a flat
+// wall and in a corner (counted by hand below), the fictitious densities, and the pair loop's
+// fictitious sum against the same sum over real particles placed where the fictitious ones are.
+#include "boundary/LustBoundary.h"
+#include "physics/ForceModel.h"
+#include "physics/TaitEquationOfState.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sph;
+
+namespace {
+
+constexpr Real dp = 0.02;
+constexpr Real rho0 = 1000, c0 = 20, gammaEos = 7;
+const Real B = c0 * c0 * rho0 / gammaEos;   // 57142.857 Pa
+
+template <int D>
+PhysicsParameters<D> params() {
+    PhysicsParameters<D> prm;
+    prm.rho0 = rho0;
+    prm.gamma = gammaEos;
+    prm.c0 = c0;
+    prm.B = B;
+    prm.gravity = Vec<D>::zero();
+    prm.gravity[D - 1] = -9.81;
+    prm.h = 1.3 * dp;
+    prm.eta2 = 0.01 * prm.h * prm.h;
+    prm.alpha = 0.05;
+    prm.nu = 1e-3;
+    return prm;
+}
+
+// Wall particles of a lattice-aligned tank with inner faces at 0 on every axis that `faces`
+// names (bit k: the face x_k = 0), three layers thick, lattice points (i + 1/2) dp; every
+// point within [-3 dp, L] on each axis that lies beyond at least one named face. Normals and
+// distances as sphPreProcess gives them (geometry/WallGeometry.h): the nearest face's plane,
+// ties to the lowest axis.
+template <int D>
+void tankWalls(unsigned faces, Real L, std::vector<Vec<D>>& x, BoundaryParticleData<D>& data) {
+    const int n0 = -3, n1 = int(std::lround(L / dp));
+    int idx[D];
+    for (int k = 0; k < D; ++k) idx[k] = n0;
+    for (;;) {
+        Vec<D> p;
+        int best = -1;
+        Real d = 0;
+        for (int k = 0; k < D; ++k) {
+            p[k] = (idx[k] + 0.5) * dp;
+            if ((faces >> k) & 1u && p[k] < 0 && (best < 0 || -p[k] < d - 1e-9)) best = k, d = -p[k];
+        }
+        if (best >= 0) {
+            Vec<D> nrm = Vec<D>::zero();
+            nrm[best] = 1;
+            data.id.push_back(std::int64_t(x.size()));
+            data.normal.push_back(nrm);
+            data.distance.push_back(d);
+            x.push_back(p);
+        }
+        int k = 0;
+        while (k < D && ++idx[k] >= n1) idx[k++] = n0;
+        if (k == D) break;
+    }
+}
+
+template <int D>
+WallDistanceField<D> tankField(unsigned faces, Real L) {
+    std::vector<Vec<D>> x;
+    BoundaryParticleData<D> data;
+    tankWalls<D>(faces, L, x, data);
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) lo[k] = -4 * dp, hi[k] = L + dp;
+    WallDistanceField<D> f;
+    f.build(x, data.normal, data.distance, lo, hi, 0.5 * dp, 2 * 2.6 * dp + dp, 0.5 * dp);
+    return f;
+}
+
+// The loop's selection (boundary/LustFictitious.h): lattice points around the lattice point
+// nearest to x_i, inside the support (2.6 dp), in the solid.
+template <int D>
+LustInput<D> input(const WallDistanceField<D>& f, const LustStencil<D>& s) {
+    LustInput<D> L;
+    L.field = &f;
+    L.offset = s.offset.data();
+    L.count = int(s.offset.size());
+    L.anchor = Vec<D>::zero();
+    for (int k = 0; k < D; ++k) L.anchor[k] = 0.5 * dp;
+    L.dp = dp;
+    L.support2 = 2.6 * dp * 2.6 * dp;
+    L.selfR2 = 1e-18 * L.support2;
+    const auto prm = params<D>();
+    L.rho0 = prm.rho0;
+    L.rho0OverB = prm.rho0 / prm.B;
+    L.invGamma = 1 / prm.gamma;
+    L.gravity = prm.gravity;
+    return L;
+}
+
+template <int D>
+LustStencil<D> stencil() {
+    return makeLustStencil<D>(dp, 2.6 * dp + 0.5 * std::sqrt(Real(D)) * dp + 1e-9 * dp, true);
+}
+
+template <int D>
+int keptCount(const WallDistanceField<D>& f, const LustStencil<D>& s, const Vec<D>& xi) {
+    const LustInput<D> L = input(f, s);
+    const Vec<D> c = lustCentre(L, xi);
+    int n = 0;
+    for (const auto& o : s.offset) {
+        const Real r2 = norm2(xi - (c + o));
+        n += f.value(c + o) < 0 && r2 < L.support2 && r2 > L.selfR2;
+    }
+    return n;
+}
+
+// Flat floor y = 0: phi is the height, exactly (float storage: 1e-7 m), at nodes and between.
+TEST(LustField, FlatFloorIsTheHeight) {
+    const auto f = tankField<2>(0b10, 0.4);
+    for (Real x : {0.05, 0.1234, 0.2}) {
+        for (Real y : {-0.05, -0.011, -0.003, 0.0, 0.004, 0.01, 0.0301, 0.05}) {
+            EXPECT_NEAR(f.value(Vec2{x, y}), y, 1e-7) << x << " " << y;
+        }
+    }
+    // beyond reach from any surface point: the cap, +reach
+    EXPECT_NEAR(f.value(Vec2{0.2, 0.39}), f.reach(), 1e-6);
+}
+
+// Concave corner of a 2-D tank (floor y = 0 and left wall x = 0): positive in the fluid
+// quadrant, negative in both walls and in the corner block, the distance to the nearer face.
+TEST(LustField, CornerSigns) {
+    const auto f = tankField<2>(0b11, 0.4);
+    EXPECT_NEAR(f.value(Vec2{0.01, 0.03}), 0.01, 1e-7);
+    EXPECT_NEAR(f.value(Vec2{0.03, 0.01}), 0.01, 1e-7);
+    EXPECT_NEAR(f.value(Vec2{-0.02, 0.002}), -0.02, 1e-7);    // in the left wall, just above the floor plane
+    EXPECT_NEAR(f.value(Vec2{0.002, -0.02}), -0.02, 1e-7);    // in the floor, just right of the wall plane
+    EXPECT_LT(f.value(Vec2{-0.01, -0.01}), 0);                // corner block
+    EXPECT_LT(f.value(Vec2{-0.03, -0.045}), 0);
+}
+
+// The stencil of a particle on a lattice point, h = 1.3 dp, Wendland support 2h = 2.6 dp: the
+// offsets (a, b) dp with 0 < a^2 + b^2 < 6.76, i.e. a, b in -2..2 without the four (+-2, +-2) and
+// the centre: 25 - 4 - 1 = 20 in 2-D. In 3-D: c = 0: 21 - 1 = 20; c = +-1: a^2 + b^2 <= 5: 21
+// each; c = +-2: a^2 + b^2 <= 2: 9 each; 20 + 42 + 18 = 80. The anchored table reaches
+// 2.6 dp + dp sqrt(D)/2 (3.31 dp in 2-D: a^2 + b^2 <= 10, 37 points; the support test keeps 20).
+TEST(LustStencil, CountInsideTheSupport) {
+    EXPECT_EQ(makeLustStencil<2>(dp, 2.6 * dp, false).offset.size(), 20u);
+    EXPECT_EQ(makeLustStencil<3>(dp, 2.6 * dp, false).offset.size(), 80u);
+    EXPECT_EQ(stencil<2>().offset.size(), 37u);
+}
+
+// A fluid particle dp/2 above a flat floor (where sphPreProcess puts the first row) keeps the
+// offsets with b <= -1: b = -1, a in -2..2 (a^2 + 1 <= 5): 5; b = -2, a in -1..1 (a^2 + 4 < 6.76):
+// 3; 8 in all. At 3dp/2 only b = -2 reaches the solid: 3. At 2.6 dp and above: none.
+// In 3-D at dp/2: c = -1: 21, c = -2: 9, 30 in all.
+// Densities: rho_k - rho_i = rho0 [(1 + rho0 g |b| dp / B)^(1/7) - 1] with g = 9.81,
+// B = 20^2 1000 / 7 = 57142.857: b = -1: q = 196.2 / 57142.857 = 0.0034335, 0.48978 kg/m^3;
+// b = -2: q = 0.006867, 0.97813 kg/m^3. Lateral offsets change nothing (g is vertical).
+TEST(LustStencil, FlatFloorKeptPointsAndDensities) {
+    const auto f = tankField<2>(0b10, 0.4);
+    const auto s = stencil<2>();
+    EXPECT_EQ(keptCount(f, s, Vec2{0.21, 0.5 * dp}), 8);
+    EXPECT_EQ(keptCount(f, s, Vec2{0.21, 1.5 * dp}), 3);
+    EXPECT_EQ(keptCount(f, s, Vec2{0.21, 2.6 * dp + 1e-6}), 0);
+    // 0.3 dp above the floor, the lattice points below at -0.5 dp and -1.5 dp are 0.8 dp and
+    // 1.8 dp lower: a^2 + 0.64 < 6.76 (5) and a^2 + 3.24 < 6.76 (3): 8 again; -2.5 dp is 2.8 dp
+    // away, outside the support.
+    EXPECT_EQ(keptCount(f, s, Vec2{0.21, 0.3 * dp}), 8);
+    // rho_i = 1000: the fictitious rows dp and 2 dp below i
+    const LustInput<2> L = input(f, s);
+    EXPECT_NEAR(lustDensity(L, 1000.0, Vec2{0.0, dp}) - 1000, 0.48978, 2e-5);
+    EXPECT_NEAR(lustDensity(L, 1000.0, Vec2{dp, 2 * dp}) - 1000, 0.97813, 2e-5);
+    EXPECT_NEAR(lustDensity(L, 1005.0, Vec2{-2 * dp, dp}) - 1005, 0.48978, 2e-5);   // additive in rho_i
+    // never below rho0 (a point of a side wall above a particle at the free surface)
+    EXPECT_EQ(lustDensity(L, 1000.2, Vec2{dp, -dp}), 1000.0);
+    const auto f3 = tankField<3>(0b100, 0.2);
+    const auto s3 = stencil<3>();
+    EXPECT_EQ(keptCount(f3, s3, Vec3{0.11, 0.09, 0.5 * dp}), 30);
+}
+
+// In the corner of the floor and the left wall, a particle at (dp/2, dp/2) discards the offsets
+// with a >= 0 and b >= 0: (1,0), (2,0), (0,1), (0,2), (1,1), (2,1), (1,2), 7 of the 20; it keeps
+// 13. In 3-D, the edge of floor and left wall at (dp/2, y, dp/2): fluid side a >= 0 and c >= 0:
+// c = 0: a in 0..2 with a^2 + b^2 <= 6: a = 0: b in -2..2 minus the centre (4), a = 1: 5,
+// a = 2: b in -1..1 (3): 12; c = 1 (a^2 + b^2 <= 5): a = 0: 5, a = 1: 5, a = 2: 3: 13; c = 2
+// (a^2 + b^2 <= 2): a = 0: 3, a = 1: 3: 6; discarded 31 of 80, kept 49. A corner (floor,
+// left and front walls) at (dp/2, dp/2, dp/2) discards the offsets with a, b, c >= 0 and
+// 0 < a^2 + b^2 + c^2 <= 6: (1,0,0) x3, (2,0,0) x3, (1,1,0) x3, (2,1,0) x6, (1,1,1) x1,
+// (2,1,1) x3 = 19 ((2,2,0): 8 > 6.76); kept 80 - 19 = 61.
+TEST(LustStencil, CornersKeepTheSolidSide) {
+    const auto f = tankField<2>(0b11, 0.4);
+    const auto s = stencil<2>();
+    EXPECT_EQ(keptCount(f, s, Vec2{0.5 * dp, 0.5 * dp}), 13);
+    const auto s3 = stencil<3>();
+    const auto edge = tankField<3>(0b101, 0.2);
+    EXPECT_EQ(keptCount(edge, s3, Vec3{0.5 * dp, 0.1 + 0.5 * dp, 0.5 * dp}), 49);
+    const auto corner = tankField<3>(0b111, 0.2);
+    EXPECT_EQ(keptCount(corner, s3, Vec3{0.5 * dp, 0.5 * dp, 0.5 * dp}), 61);
+}
+
+// The pair loop's fictitious sum equals a plain fluid sum over real particles put where the
+// fictitious ones are, with their densities rho_i + drhoH, masses rho_k dp^2 and Takeda
+// velocities -(d_k/d_i) v_i: for particle i the two sums have the same terms in the same
+// kernel, so they agree to the rounding of the distance grid, which is stored as float
+// (relative 6e-8 on d_k and d_i, so on the Takeda velocities): 1e-7 relative. Particle i sits dp/2 above the
+// floor in a hydrostatic block and moves (0.1, -0.05) m/s, so the pressure, the viscosity and
+// the continuity terms are all exercised.
+void checkAgainstRealParticles(ViscosityType vt) {
+    const auto prm = params<2>();
+    const TaitEquationOfState eos{rho0, gammaEos, B, c0};
+    const Real H = 12 * dp;
+    auto hydro = [&](Real y) { return rho0 * std::pow(1 + rho0 * 9.81 * (H - y) / B, 1 / gammaEos); };
+    const int nx = 21;
+    const Vec2 vi{0.1, -0.05};
+    const std::size_t iCol = 10;
+    ParticleSet<2> lust, real;
+    std::vector<Vec2> wx;
+    BoundaryParticleData<2> wd;
+    for (int r = -3; r < 0; ++r)   // floor: three layers
+        for (int a = -3; a < nx + 3; ++a) {
+            wd.id.push_back(std::int64_t(wx.size()));
+            wd.normal.push_back(Vec2{0, 1});
+            wd.distance.push_back(-(r + 0.5) * dp);
+            wx.push_back(Vec2{(a + 0.5) * dp, (r + 0.5) * dp});
+        }
+    for (std::size_t w = 0; w < wx.size(); ++w)
+        lust.push_back(wx[w], Vec2{0, 0}, rho0, rho0 * dp * dp, prm.h, ParticleType::wall, std::int64_t(w));
+    std::int64_t id = 1000;
+    for (int r = 0; r < 12; ++r)
+        for (int a = 0; a < nx; ++a) {
+            const Vec2 x{(a + 0.5) * dp, (r + 0.5) * dp};
+            const Real rho = hydro(x[1]);
+            const Vec2 v = (r == 0 && a == int(iCol)) ? vi : Vec2{0, 0};
+            lust.push_back(x, v, rho, rho * dp * dp, prm.h, ParticleType::fluid, id);
+            real.push_back(x, v, rho, rho * dp * dp, prm.h, ParticleType::fluid, id);
+            ++id;
+        }
+    // the real stand-ins for i's fictitious particles: rows b = -1, -2 under i
+    const Vec2 xi{(iCol + 0.5) * dp, 0.5 * dp};
+    const Real rhoi = hydro(xi[1]);
+    const auto st = makeLustStencil<2>(dp, 2.6 * dp, false);
+    int stand = 0;
+    for (std::size_t q = 0; q < st.offset.size(); ++q) {
+        const Vec2 xk = xi + st.offset[q];
+        if (xk[1] >= 0) continue;
+        // rho0 [(1 + rho0 g . o / B)^(1/gamma) - 1] exactly (the loop's Taylor series: 1e-10 rho0)
+        const Real rhok = rhoi + rho0 * (std::pow(1 + rho0 * 9.81 * (-st.offset[q][1]) / B, 1 / gammaEos) - 1);
+        const Real ratio = (-xk[1]) / xi[1];   // d_k / d_i
+        real.push_back(xk, -ratio * vi, rhok, rhok * dp * dp, prm.h, ParticleType::fluid, id++);
+        ++stand;
+    }
+    ASSERT_EQ(stand, 8);
+
+    Schemes sch;
+    sch.densityDiffusion = DensityDiffusionType::none;
+    ViscositySettings v;
+    v.type = vt;
+    auto run = [&](ParticleSet<2>& P, BoundaryType bt, LustBoundary<2>* lb, std::size_t& idx) {
+        Vec2 lo{-4 * dp, -4 * dp}, hi{(nx + 4) * dp, 14 * dp};
+        CellGrid<2> grid;
+        grid.setup(lo, hi, 2.6 * dp * 1.05, 1);
+        std::vector<std::uint32_t> perm;
+        grid.sort(P.x, perm);
+        ParticleSet<2> S = P;
+        for (std::size_t k = 0; k < perm.size(); ++k) {
+            S.x[k] = P.x[perm[k]], S.v[k] = P.v[perm[k]], S.rho[k] = P.rho[perm[k]];
+            S.mass[k] = P.mass[perm[k]], S.type[k] = P.type[perm[k]], S.id[k] = P.id[perm[k]];
+        }
+        P = S;
+        std::vector<Real> p(P.size()), c(P.size());
+        for (std::size_t k = 0; k < P.size(); ++k) p[k] = eos.pressure(P.rho[k]), c[k] = eos.soundSpeed(P.rho[k]);
+        for (std::size_t k = 0; k < P.size(); ++k)
+            if (P.id[k] == 1000 + std::int64_t(iCol)) idx = k;
+        sch.boundary = bt;
+        auto model = makeForceModel<2>(sch, v, prm);
+        ForceResult<2> out;
+        const LustInput<2>* in = nullptr;
+        if (lb) {
+            lb->build(P, wd, dp, model->support(), prm, lo, hi);
+            in = &lb->input(P.size());
+        }
+        model->evaluate(ForceInput<2>{P, p, c, grid, prm, in}, out);
+        return out;
+    };
+    LustBoundary<2> lb;
+    std::size_t il = 0, ir = 0;
+    const auto a = run(lust, BoundaryType::lust, &lb, il);
+    const auto b = run(real, BoundaryType::dbc, nullptr, ir);
+    ASSERT_NEAR(lust.x[il][0], xi[0], 1e-12);
+    const Real scale = 1e-7 * (norm(a.acc[il]) + 10);
+    EXPECT_NEAR(a.acc[il][0], b.acc[ir][0], scale);
+    EXPECT_NEAR(a.acc[il][1], b.acc[ir][1], scale);
+    EXPECT_NEAR(a.drho[il], b.drho[ir], 1e-7 * (std::fabs(b.drho[ir]) + 1));
+    EXPECT_GT(std::fabs(a.drho[il]), 1.0);   // the moving particle does compress (not a vacuous check)
+    // the wall share of i's acceleration is reported, and the wall particles stay inert
+    EXPECT_GT(norm(lb.wallAcceleration()[il]), 1.0);
+    for (std::size_t k = 0; k < lust.size(); ++k)
+        if (lust.type[k] != 0) {
+            EXPECT_EQ(norm(a.acc[k]), 0);
+            EXPECT_EQ(a.drho[k], 0);
+        }
+}
+
+TEST(LustPairLoop, FictitiousSumEqualsRealParticlesArtificial) { checkAgainstRealParticles(ViscosityType::artificial); }
+TEST(LustPairLoop, FictitiousSumEqualsRealParticlesLaminar) { checkAgainstRealParticles(ViscosityType::laminar); }
+
+} // namespace
