@@ -18,8 +18,9 @@ units from the csv header ("p probe 0 [Pa]"). Missing values (nan) leave gaps.
 that do not parse as numbers (titles, headers) are skipped. --columns gives the time column and
 the value column(s), counted from 0. --series gives, for each value column, the probe or
 location number it was measured at (-1: none); --field the quantity it measures (p, U_x, hB, x,
-Fp_x, ...). A column with a series is drawn on the panel of --field in the colour of that
-series' line, and is compared with it: <stem>-reference.png (one panel per column: simulated
+Fp_x, ...). Measured data is drawn as open circles, or dashed where there are more than 200
+points in the plotted time range. A column with a series is drawn on the panel of --field in
+the colour of that series' line, and is compared with it: <stem>-reference.png (one panel per column: simulated
 and measured) and <stem>-reference.csv (RMS error and peaks over --window, default the whole
 common time range). A column without a series (-1) is drawn on the panel of --field, or on the
 first panel of every plot when --field is not given.
@@ -191,6 +192,22 @@ def measure_row(m):
             f"{m['peak_sim']:.6g}", f"{m['t_peak_sim']:.10g}", f"{m['peak_ref']:.6g}", f"{m['t_peak_ref']:.10g}"]
 
 
+def within(rt, rv, t0, t1):
+    """The measured points inside the simulated time range [t0, t1] (the measurement may run
+    longer than the run; points outside it would only stretch the axes)."""
+    pts = [(t, v) for t, v in zip(rt, rv) if t0 <= t <= t1]
+    return [t for t, _ in pts], [v for _, v in pts]
+
+
+def plot_measured(ax, t, v, colour, label, ms=4):
+    """Measured data: open circles, or a dashed line where the points are too dense to tell
+    apart (1 ms sampling over seconds)."""
+    if len(t) > 200:
+        ax.plot(t, v, "--", lw=1.0, color=colour, label=label)
+    else:
+        ax.plot(t, v, "o", mfc="none", ms=ms, color=colour, label=label)
+
+
 def load_matplotlib():
     try:
         import matplotlib
@@ -278,7 +295,7 @@ def plot_function(a, ref):
                 colour[series_number(lab)] = (line.get_color(), i, lab)
             for c in ref.for_panel(q, p == 0):
                 s = colour.get(c["series"])
-                ax.plot(ref.t, c["values"], "o", mfc="none", ms=4, color=s[0] if s else "k", label=c["label"])
+                plot_measured(ax, *within(ref.t, c["values"], t[0], t[-1]), s[0] if s else "k", c["label"])
                 if s:
                     compared.append((c, q, s[1], s[2]))
             unit = units[q]
@@ -307,7 +324,7 @@ def compare_with_reference(plt, out, stem, title, t, col, units, compared, ref):
     lines = []
     for ax, (c, q, i, lab) in zip(axes[:, 0], compared):
         ax.plot(t, col(i), lw=1.2, label=f"{q} {lab}".strip())
-        ax.plot(ref.t, c["values"], "o", mfc="none", ms=3, color="k", label=c["label"])
+        plot_measured(ax, *within(ref.t, c["values"], t[0], t[-1]), "k", c["label"], ms=3)
         ax.set_ylabel(f"{q} [{units[q]}]" if units[q] else q)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize="small", loc="best")
@@ -407,17 +424,17 @@ def compare_cases(a, ref):
                 continue
             fig, axes = plt.subplots(len(quantities), 1, sharex=True, squeeze=False,
                                      figsize=(8, 2.2 + 2.3 * len(quantities)))
+            t0 = min(t[0] for _, t, _ in per_case if t)
+            t1 = max(t[-1] for _, t, _ in per_case if t)
             for ax, (q, u) in zip(axes[:, 0], quantities.items()):
                 for label, t, vals in per_case:
                     ax.plot(t, vals[q], lw=1.2, label=label)
                 for c in refs[q]:
-                    ax.plot(ref.t, c["values"], "o", mfc="none", ms=4, color="k", label=c["label"])
+                    plot_measured(ax, *within(ref.t, c["values"], t0, t1), "k", c["label"])
                 ax.set_ylabel(f"{q} [{u}]" if u else q)
                 ax.grid(True, alpha=0.3)
                 ax.legend(fontsize="small", loc="best")
             axes[-1, 0].set_xlabel("Time [s]")
-            t0 = min(t[0] for _, t, _ in per_case if t)
-            t1 = max(t[-1] for _, t, _ in per_case if t)
             if ref.columns and t1 > t0:
                 axes[-1, 0].set_xlim(t0, t1)
             fig.suptitle(f"{title}: {stem}" + (f", {lab}" if lab and lab != stem else ""))

@@ -1,5 +1,6 @@
 #include "integration/FluidSolver.h"
 
+#include "physics/ForceModelIntegral.h"
 #include "physics/ForceModelVariableH.h"
 
 #include <algorithm>
@@ -169,6 +170,14 @@ std::vector<Vec<D>> FluidSolver<D>::lustWallParticleForces() const {
 }
 
 template <int D>
+void FluidSolver<D>::setIntegralWalls(BoundaryElementSet<D> elements, const Schemes& schemes,
+                                      const ViscositySettings& viscosity, int anchorEvery) {
+    integral_ = std::make_unique<IntegralBoundary<D>>(std::move(elements), domain_.lo, domain_.hi);
+    integral_->setAnchorEvery(anchorEvery);
+    model_ = makeIntegralForceModel<D>(schemes, viscosity, prm_, integral_.get());
+}
+
+template <int D>
 Real FluidSolver<D>::prepareStep() {
     const auto t0 = Clock::now();
     xStart_.clear();   // no step in progress: a sort reorders the particles only
@@ -288,6 +297,7 @@ template <int D>
 void FluidSolver<D>::enableRefinement(const RefinementSettings& settings, const Schemes& schemes,
                                       const ViscositySettings& viscosity, Real baseMass) {
     if (lust_) throw std::logic_error("FluidSolver: variable resolution runs with DBC walls only");
+    if (integral_) throw std::logic_error("FluidSolver: variable resolution runs with DBC walls only");
     model_ = makeVariableHForceModel<D>(schemes, viscosity, prm_);
     if (!model_) throw std::logic_error("FluidSolver: no variable-h force model for these schemes");
     adapter_ = std::make_unique<ResolutionAdapter<D>>(settings, schemes.kernel, prm_.h, model_->support(), baseMass);
@@ -295,9 +305,11 @@ void FluidSolver<D>::enableRefinement(const RefinementSettings& settings, const 
     sizeGridForLargestH();
 }
 
-// The cells cover the largest support in the set (ForceEvaluationVariableH.h); a grid sized for
-// a larger h than needed only costs candidate tests, so it is rebuilt when the largest h grows
-// or falls below 80 % of the h it was built for.
+// The cells cover the largest support in the set (ForceEvaluationVariableH.h). The h they are
+// sized for is the largest h rounded up to the ladder h0 1.05^k, a function of the current
+// particles only: a restarted run builds the same grid as the uninterrupted one (the cell size
+// fixes the neighbour order, and so the round-off), and the grid is rebuilt only when the
+// largest h crosses a rung.
 template <int D>
 void FluidSolver<D>::sizeGridForLargestH() {
     Real hMax = prm_.h, hMin = prm_.h;
@@ -306,9 +318,11 @@ void FluidSolver<D>::sizeGridForLargestH() {
         hMin = std::min(hMin, h);
     }
     hMin_ = hMin;
-    if (hMax > gridH_ || hMax < Real(0.8) * gridH_) {
-        gridH_ = hMax;
-        grid_.setup(domain_.lo, domain_.hi, model_->support() * (hMax / prm_.h) + skin_, 2);
+    Real hGrid = prm_.h;
+    while (hGrid < hMax) hGrid *= Real(1.05);
+    if (hGrid != gridH_) {
+        gridH_ = hGrid;
+        grid_.setup(domain_.lo, domain_.hi, model_->support() * (hGrid / prm_.h) + skin_, 2);
     }
 }
 

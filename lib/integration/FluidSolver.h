@@ -7,6 +7,7 @@
 // The solver owns the particles and the scratch arrays; it knows no file format.
 
 #include "adaptivity/ResolutionAdapter.h"
+#include "boundary/IntegralBoundary.h"
 #include "boundary/LustBoundary.h"
 #include "core/BoundaryParticleData.h"
 #include "core/ParticleSet.h"
@@ -81,6 +82,14 @@ public:
     // (boundary/LustBoundary.h); empty for DBC.
     std::vector<Vec<D>> lustWallParticleForces() const;
 
+    // boundary: integral: the wall surfaces' boundary elements (constant/boundaryElements) bind
+    // the INTEGRAL force model (physics/ForceModelIntegral.h, boundary/IntegralBoundary.h); call
+    // once before the first prepareStep. anchorEvery: exact gamma every that many evaluations,
+    // transported in between (1: always exact).
+    void setIntegralWalls(BoundaryElementSet<D> elements, const Schemes& schemes, const ViscositySettings& viscosity,
+                          int anchorEvery);
+    const IntegralBoundary<D>* integral() const { return integral_.get(); }   // null unless boundary: integral
+
     // Variable resolution (system/refinementDict): switches to the variable-h force model
     // (physics/ForceEvaluationVariableH.h) and builds the adapt step; call once, before the first
     // prepareStep. baseMass: the nominal mass of a level-0 particle. A uniform case never calls it.
@@ -136,8 +145,9 @@ private:
     std::vector<std::int8_t> scratchLevel_;
     StepTimings t_;
     std::unique_ptr<LustBoundary<D>> lust_;   // boundary: lust only
+    std::unique_ptr<IntegralBoundary<D>> integral_;   // boundary: integral only
     std::unique_ptr<ResolutionAdapter<D>> adapter_;   // variable resolution only
-    Real gridH_ = 0;                     // the h the cell grid is sized for (the largest h)
+    Real gridH_ = 0;                     // the h the cell grid is sized for (>= the largest h)
     Real hMin_ = 0;                      // the smallest h (laminar time-step limit)
     void sizeGridForLargestH();
 };

@@ -277,11 +277,7 @@ Schemes readSchemes(const fs::path& file) {
                                             {"lust", BoundaryType::lust},
                                             {"integral", BoundaryType::integral}},
                                            s.boundary);
-    // INTEGRAL is a name of the contract (DESIGN.md) that the solver does not implement yet:
-    // refuse it rather than silently run DBC. (lust: docs/boundary-conditions.md.)
-    if (s.boundary == BoundaryType::integral)
-        d.fail("boundary", "'" + toString(s.boundary) +
-                               "' is not implemented in this version of sphSuite (dbc and lust are); use boundary: dbc or lust");
+    // dbc, lust and integral are all implemented (docs/boundary-conditions.md).
     const std::vector<std::pair<std::string, DensityDiffusionType>> dd = {
         {"none", DensityDiffusionType::none},
         {"molteni", DensityDiffusionType::molteni},

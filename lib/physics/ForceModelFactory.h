@@ -8,6 +8,7 @@
 #include "physics/ArtificialViscosity.h"
 #include "physics/DensityDiffusion.h"
 #include "physics/ForceModel.h"
+#include "physics/ForceModelIntegral.h"
 #include "physics/LaminarViscosity.h"
 
 #include <stdexcept>
@@ -95,8 +96,9 @@ std::unique_ptr<ForceModel<D>> buildForWalls(const Schemes& s, const ViscositySe
     switch (s.boundary) {
         case BoundaryType::dbc: return buildForceModel<D, DbcWalls>(s, v, prm);
         case BoundaryType::lust: return makeLustForceModel<D>(s, v, prm);
-        case BoundaryType::integral:
-            throw std::invalid_argument("boundary integral: the semi-analytical wall model has no pair loop yet");
+        // INTEGRAL: FluidSolver::setIntegralWalls swaps in the model bound to the boundary
+        // elements (physics/ForceModelIntegral.h); until then only the kernel support is known.
+        case BoundaryType::integral: return makeIntegralPlaceholderModel<D>(s, v, prm);
     }
     return nullptr;
 }

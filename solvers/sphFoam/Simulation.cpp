@@ -4,6 +4,7 @@
 #include "core/InputError.h"
 #include "integration/FluidSolver.h"
 #include "integration/StabilityGuard.h"
+#include "io/BoundaryElementsFile.h"
 #include "io/BoundaryParticlesFile.h"
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
@@ -137,6 +138,15 @@ public:
                 throw RunError(bp.string() + " is missing: boundary lust needs the wall normals (re-run sphPreProcess)");
             solver_->setLustWalls(readBoundaryParticles<D>(bp), dp);
         }
+        if (s.schemes.boundary == BoundaryType::integral) {   // INTEGRAL: the walls' boundary elements
+            const fs::path be = s.caseDir / "constant" / "boundaryElements";
+            if (!fs::exists(be))
+                throw RunError(be.string() + " is missing: boundary integral needs the wall boundary elements (re-run sphPreProcess)");
+            // gamma exactly at every evaluation in 2-D (0.5 us per particle-element pair); in 3-D
+            // (7.5 us per pair) exactly every 20 evaluations, transported in between
+            // (boundary/IntegralBoundary.h, docs/boundary-conditions.md "INTEGRAL").
+            solver_->setIntegralWalls(readBoundaryElements<D>(be), s.schemes, s.physics.viscosity, D == 2 ? 1 : 20);
+        }
         if (s.refinement)   // system/refinementDict: the variable-h loop and the adapt step
             solver_->enableRefinement(*s.refinement, s.schemes, s.physics.viscosity,
                                       prm.rho0 * std::pow(dp, double(D)));
@@ -174,7 +184,7 @@ public:
             << P.count(ParticleType::wall) << ")\n"
             << "Resolved: h = " << prm.h << " m, c0 = " << prm.c0 << " m/s, B = " << prm.B << " Pa\n"
             << "Force model: " << solver_->forceModel().name() << " (support " << solver_->forceModel().support()
-            << " m), boundary " << (s_.schemes.boundary == BoundaryType::lust ? "LUST" : "DBC") << ", time scheme " << toString(solver_->scheme()) << "\n"
+            << " m), boundary " << (s_.schemes.boundary == BoundaryType::lust ? "LUST" : s_.schemes.boundary == BoundaryType::integral ? "INTEGRAL" : "DBC") << ", time scheme " << toString(solver_->scheme()) << "\n"
 #ifdef _OPENMP
             << "Threads: " << omp_get_max_threads() << "\n"
 #endif
@@ -312,7 +322,7 @@ private:
             std::ostringstream ids;
             for (auto id : solver_->excludedIds()) ids << id << ' ';
             info.strings["excludedIds"] = ids.str();
-            info.strings["schemes"] = solver_->forceModel().name() + (s_.schemes.boundary == BoundaryType::lust ? ", LUST, " : ", DBC, ") + toString(solver_->scheme());
+            info.strings["schemes"] = solver_->forceModel().name() + (s_.schemes.boundary == BoundaryType::lust ? ", LUST, " : s_.schemes.boundary == BoundaryType::integral ? ", INTEGRAL, " : ", DBC, ") + toString(solver_->scheme());
             std::vector<ExtraArray> extras;
             if (!solver_->verletPreviousVelocity().empty()) {
                 ExtraArray v{"verletPreviousVelocity", D, {}};

@@ -302,6 +302,67 @@ void checkAgainstRealParticles(ViscosityType vt) {
         }
 }
 
+// Wall force (item 5 of issue 4): the fluid-fluid pair forces cancel in pairs, so the force of
+// the fluid on the walls, -sum_i m_i a_i^wall, equals M g - sum_i m_i a_i exactly (round-off of
+// the largest term); every fluid particle's share goes to one wall particle. A hydrostatic block
+// in a 2-D box corner (floor and left wall), moving with random velocities.
+TEST(LustWallForce, MomentumBalance) {
+    const auto prm = params<2>();
+    const TaitEquationOfState eos{rho0, gammaEos, B, c0};
+    std::vector<Vec2> wx;
+    BoundaryParticleData<2> wd;
+    tankWalls<2>(0b11, 0.3, wx, wd);
+    ParticleSet<2> raw;
+    for (std::size_t w = 0; w < wx.size(); ++w)
+        raw.push_back(wx[w], Vec2{0, 0}, rho0, rho0 * dp * dp, prm.h, ParticleType::wall, wd.id[w]);
+    const Real H = 10 * dp;
+    std::int64_t id = 100000;
+    unsigned seed = 5;
+    auto noise = [&] { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / Real(1 << 24) - 0.5; };
+    for (int r = 0; r < 10; ++r)
+        for (int a = 0; a < 12; ++a) {
+            const Vec2 x{(a + 0.5) * dp, (r + 0.5) * dp};
+            const Real rho = rho0 * std::pow(1 + rho0 * 9.81 * (H - x[1]) / B, 1 / gammaEos);
+            raw.push_back(x, Vec2{0.2 * noise(), 0.2 * noise()}, rho, rho * dp * dp, prm.h, ParticleType::fluid, id++);
+        }
+    const Vec2 lo{-4 * dp, -4 * dp}, hi{0.3 + dp, 0.3 + dp};
+    CellGrid<2> grid;
+    grid.setup(lo, hi, 2.6 * dp * 1.05, 1);
+    std::vector<std::uint32_t> perm;
+    grid.sort(raw.x, perm);
+    ParticleSet<2> P = raw;
+    for (std::size_t k = 0; k < perm.size(); ++k) {
+        P.x[k] = raw.x[perm[k]], P.v[k] = raw.v[perm[k]], P.rho[k] = raw.rho[perm[k]];
+        P.mass[k] = raw.mass[perm[k]], P.type[k] = raw.type[perm[k]], P.id[k] = raw.id[perm[k]];
+    }
+    std::vector<Real> p(P.size()), c(P.size());
+    for (std::size_t k = 0; k < P.size(); ++k) p[k] = eos.pressure(P.rho[k]), c[k] = eos.soundSpeed(P.rho[k]);
+    Schemes sch;
+    sch.boundary = BoundaryType::lust;
+    ViscositySettings v;
+    auto model = makeForceModel<2>(sch, v, prm);
+    LustBoundary<2> lb;
+    lb.build(P, wd, dp, model->support(), prm, lo, hi);
+    ForceResult<2> out;
+    model->evaluate(ForceInput<2>{P, p, c, grid, prm, &lb.input(P.size())}, out);
+    const auto f = lb.wallParticleForces(P, grid);
+    ASSERT_EQ(f.size(), wx.size());
+    Vec2 wall = Vec2::zero(), expected = Vec2::zero();
+    Real scale = 0;
+    int loaded = 0;
+    for (const auto& fw : f) wall += fw, loaded += norm2(fw) > 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        expected += P.mass[i] * (prm.gravity - out.acc[i]);
+        scale = std::max(scale, P.mass[i] * norm(out.acc[i] - prm.gravity));
+    }
+    EXPECT_NEAR(wall[0], expected[0], 1e-10 * scale * P.size());
+    EXPECT_NEAR(wall[1], expected[1], 1e-10 * scale * P.size());
+    EXPECT_LT(wall[1], 0);        // the floor is pushed down
+    EXPECT_LT(wall[0], 0);        // the left wall is pushed left
+    EXPECT_GT(loaded, 12);        // shared out along both walls, not lumped on one particle
+}
+
 TEST(LustPairLoop, FictitiousSumEqualsRealParticlesArtificial) { checkAgainstRealParticles(ViscosityType::artificial); }
 TEST(LustPairLoop, FictitiousSumEqualsRealParticlesLaminar) { checkAgainstRealParticles(ViscosityType::laminar); }
 

@@ -157,7 +157,12 @@ add_test(NAME restart_refinement COMMAND ${S}/restart.sh ${W}/restart_refinement
   system/refinementDict:maxLevel=1
   "system/refinementDict:regions={sweep: {box: {min: [0.2, 0.15], max: [0.6, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
   "system/refinementDict:splitting={stencil: square}")
-set_tests_properties(restart_refinement PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+add_test(NAME restart_refinement_verlet COMMAND ${S}/restart.sh ${W}/restart_refinement_verlet ${T}/stillWater/stillWater2D 0.1 0.2
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05 system/sphSchemes:timeScheme=verlet
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={sweep: {box: {min: [0.2, 0.15], max: [0.6, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
+  "system/refinementDict:splitting={stencil: square}")
+set_tests_properties(restart_refinement restart_refinement_verlet PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 # physics: stillWater2D variant VR1 (one level of refinement in the right part of the tank,
 # system/refinementDict.VR1) at dp 0.05 for 5 s (about 17,000 steps, a few minutes on one
 # thread): pressure along a coarse vertical line (x = 0.5) and one through both resolutions
@@ -192,3 +197,43 @@ foreach(v VR1 VR2)
   sph_case_check(long_stillWater2D_${v}_mass long_stillWater2D_${v} long
     $<TARGET_FILE:sphCheck> massVR ${W}/long_stillWater2D_${v})
 endforeach()
+# 3-D: the dam break with an icosahedron-split box region sweeping downstream at 2 m/s for
+# 0.1 s (about 3500 refined particles at the start, several hundred merges behind the box):
+# the 3-D adapt step and variable-h loop in sphFoam, mass conserved, fluid inside the tank
+sph_case_run(refinement_damBreak3D integration ${T}/damBreak/damBreak3D
+  system/preProcessDict:dp=0.05 system/controlDict:endTime=0.1 system/controlDict:writeInterval=0.05
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={front: {box: {min: [0.1, 0.1, 0.05], max: [0.6, 0.56, 0.4]}, level: 1, motion: {type: linear, velocity: [2.0, 0, 0]}}}")
+sph_case_check(refinement_damBreak3D_mass refinement_damBreak3D integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_damBreak3D)
+sph_case_check(refinement_damBreak3D_inside refinement_damBreak3D integration
+  $<TARGET_FILE:sphCheck> inside ${W}/refinement_damBreak3D 0 0 0 1.62 0.66 0.6)
+
+# ---- INTEGRAL (semi-analytical) walls (docs/boundary-conditions.md "INTEGRAL")
+# physics: still water 0.5 m deep in a 0.6 m tank, dp 0.02, 2 s, h/dp 4 (the case's sphSchemes):
+# pressure within 2 % of rho0 g (H - z) over every row below H - 2h (issue #4), speeds < 5 % of
+# sqrt(g H), fluid inside the tank.
+set(IT ${S}/data/integralTank2D)
+sph_case_run(physics_integralTank2D physics ${IT})
+sph_case_check(physics_integralTank2D_hydrostatic physics_integralTank2D physics
+  $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_integralTank2D 2 0.02 0.05 0 0.6 0)
+sph_case_check(physics_integralTank2D_inside physics_integralTank2D physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_integralTank2D 0 0 0.6 0.8)
+# the same at the default h/dp 1.3: measured 5.7 % at 2 s (the pressure gradient of the lattice
+# sum is biased by about 4 % at this h/dp; the seed needed h/dp 4 for accuracy). The bound 7 %
+# only guards this documented figure against regression; it claims no accuracy.
+sph_case_run(physics_integralTank2D_h13 physics ${IT} system/sphSchemes:hOverDp=1.3)
+sph_case_check(physics_integralTank2D_h13_hydrostatic physics_integralTank2D_h13 physics
+  $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_integralTank2D_h13 2 0.07 0.05 0 0.6 0)
+# no fluid particle crosses a wall in the dam break with INTEGRAL walls to t = 1 s:
+# integration at dp 0.05 (h/dp 1.3), physics at the tutorial's dp 0.02
+sph_case_run(integral_damBreak2D integration ${T}/damBreak/damBreak2D system/preProcessDict:dp=0.05
+  system/sphSchemes:boundary=integral system/controlDict:writeInterval=0.05)
+sph_case_check(integral_damBreak2D_inside integral_damBreak2D integration
+  $<TARGET_FILE:sphCheck> inside ${W}/integral_damBreak2D 0 0 4 4)
+sph_case_check(integral_damBreak2D_mass integral_damBreak2D integration
+  $<TARGET_FILE:sphCheck> mass ${W}/integral_damBreak2D)
+sph_case_run(physics_integral_damBreak2D physics ${T}/damBreak/damBreak2D
+  system/sphSchemes:boundary=integral system/controlDict:writeInterval=0.05)
+sph_case_check(physics_integral_damBreak2D_inside physics_integral_damBreak2D physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_integral_damBreak2D 0 0 4 4)

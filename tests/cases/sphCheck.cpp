@@ -12,8 +12,10 @@
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
 //   sphCheck gap CASE TIME FLOOR XMIN XMAX MAXGAP    fluid-floor gap of the lowest row (2-D)
 //   sphCheck hydrostaticVR CASE TIME X TOL SPEEDFRAC as hydrostatic, for variable resolution (2-D)
+//   sphCheck hydrostaticTank CASE TIME TOL SPEEDFRAC XMIN [YMIN] XMAX [YMAX] FLOOR
+//                                                    rows over the tank vs rho g (H - z), H from the volume
 //   sphCheck massVR CASE                             total mass equal to round-off in every time folder
-//                                                    while particles split and merge (2-D)
+//                                                    while particles split and merge
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 
@@ -484,12 +486,13 @@ int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, do
 // Splitting and coalescing conserve mass exactly but change particle counts and ids: the total
 // mass (summed in id order, so the sum does not depend on the memory order) must agree with the
 // first folder's to 1e-12 relative (round-off of sums over 10^4 particles).
+template <int D>
 int massVR(const fs::path& caseDir) {
     double m0 = 0;
     int folders = 0, failures = 0;
     for (const auto& tf : listTimeFolders(caseDir)) {
         if (!fs::exists(tf.path / "state.h5")) continue;
-        auto L = load<2>(tf.path / "state.h5");
+        auto L = load<D>(tf.path / "state.h5");
         std::vector<std::pair<std::int64_t, double>> byId;
         for (std::size_t i = 0; i < L.P.size(); ++i) byId.emplace_back(L.P.id[i], L.P.mass[i]);
         std::sort(byId.begin(), byId.end());
@@ -504,6 +507,62 @@ int massVR(const fs::path& caseDir) {
     return failures || folders < 2 ? 1 : 0;
 }
 
+
+// Hydrostatic pressure in a tank of known horizontal extent (2-D: x in [lo0, hi0]; 3-D: x, y in
+// [lo0, hi0] x [lo1, hi1]) and floor z = FLOOR: the level follows from the fluid volume and the
+// tank's own cross-section, H = FLOOR + sum m/rho / area, so it does not depend on how close the
+// wall condition lets particles come to the walls (INTEGRAL lets them nearer than dp/2, which
+// biases hydrostatic's level from the particles' extent). Rows of width dp over the whole
+// tank below H - 2h; each row's mean pressure within TOL of rho0 g (H - z).
+template <int D>
+int hydrostaticTank(const fs::path& caseDir, const std::string& time, double tol, double speedFrac,
+                    const double* lo, const double* hi, double floorZ) {
+    auto L = load<D>(caseDir / time / "state.h5");
+    const auto& P = L.P;
+    const double rho0 = attr(L.info, "rho0"), B = attr(L.info, "B"), gamma = attr(L.info, "gamma");
+    const double dp = attr(L.info, "dp"), h = attr(L.info, "h");
+    const double g = 9.81;
+    double area = 1, volume = 0, vmax = 0;
+    for (int k = 0; k < D - 1; ++k) area *= hi[k] - lo[k];
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        volume += P.mass[i] / P.rho[i];
+        vmax = std::max(vmax, norm(P.v[i]));
+    }
+    const double H = floorZ + volume / area;
+    const int rows = int((H - floorZ) / dp) + 2;
+    std::vector<double> sumP(rows, 0), sumZ(rows, 0);
+    std::vector<int> count(rows, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        const int k = std::clamp(int((P.x[i][D - 1] - floorZ) / dp), 0, rows - 1);
+        sumP[k] += B * (std::pow(P.rho[i] / rho0, gamma) - 1);
+        sumZ[k] += P.x[i][D - 1];
+        ++count[k];
+    }
+    std::printf("hydrostaticTank: t = %s, step %lld, level from the volume and the tank area H = %.4f m\n", time.c_str(),
+                (long long)L.info.step, H);
+    std::printf("  %8s %5s %12s %12s %8s\n", "z [m]", "n", "p [Pa]", "rho g(H-z)", "error");
+    int failures = 0, checked = 0;
+    double worst = 0;
+    for (int k = 0; k < rows; ++k) {
+        if (!count[k]) continue;
+        const double z = sumZ[k] / count[k], p = sumP[k] / count[k];
+        if (z >= H - 2 * h) continue;
+        const double ref = rho0 * g * (H - z), err = std::fabs(p - ref) / ref;
+        worst = std::max(worst, err);
+        ++checked;
+        if (err > tol) ++failures;
+        std::printf("  %8.4f %5d %12.1f %12.1f %7.2f%%%s\n", z, count[k], p, ref, 100 * err,
+                    err > tol ? "  <-- over tolerance" : "");
+    }
+    const double vRef = std::sqrt(g * (H - floorZ));
+    std::printf("  %d rows: worst pressure error %.2f %% (tolerance %.1f %%); largest fluid speed %.4g m/s = %.3f %% of "
+                "sqrt(g H) (limit %.1f %%)\n",
+                checked, 100 * worst, 100 * tol, vmax, 100 * vmax / vRef, 100 * speedFrac);
+    if (vmax > speedFrac * vRef) ++failures;
+    return failures || checked < 5 ? 1 : 0;
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -522,6 +581,17 @@ int main(int argc, char** argv) {
             }
             return D == 2 ? inside<2>(argv[2], lo, hi) : inside<3>(argv[2], lo, hi);
         }
+        if (cmd == "hydrostaticTank" && (argc == 9 || argc == 11)) {
+            const int D = argc == 9 ? 2 : 3;
+            double lo[2], hi[2];
+            for (int k = 0; k < D - 1; ++k) {
+                lo[k] = std::stod(argv[6 + k]);
+                hi[k] = std::stod(argv[6 + D - 1 + k]);
+            }
+            const double floorZ = std::stod(argv[argc - 1]);
+            return D == 2 ? hydrostaticTank<2>(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), lo, hi, floorZ)
+                          : hydrostaticTank<3>(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), lo, hi, floorZ);
+        }
         if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
         if (cmd == "sideThrust" && argc == 6) return sideThrust(argv[2], argv[3], argv[4], std::stod(argv[5]));
         if (cmd == "tankForce" && argc == 6)
@@ -531,7 +601,7 @@ int main(int argc, char** argv) {
             return dimensionOf(argv[2]) == 2 ? excluded<2>(argv[2]) : excluded<3>(argv[2]);
         if (cmd == "gap" && argc == 8)
             return gap(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]), std::stod(argv[7]));
-        if (cmd == "massVR" && argc == 3) return massVR(argv[2]);
+        if (cmd == "massVR" && argc == 3) return dimensionOf(argv[2]) == 2 ? massVR<2>(argv[2]) : massVR<3>(argv[2]);
         if (cmd == "hydrostaticVR" && argc == 7)
             return hydrostaticVR(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
         if (cmd == "identical" && argc == 4)

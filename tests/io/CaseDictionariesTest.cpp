@@ -715,22 +715,14 @@ TEST_F(CaseDictionariesTest, StandaloneReaderUsesPathAsGiven) {
 
 } // namespace
 
-// Names of the contract that this version does not implement are refused, never ignored;
-// lust is accepted (boundary conditions: docs/boundary-conditions.md).
-TEST(CaseDictionariesUnimplemented, BoundaryIntegralIsRefusedLustAccepted) {
+// Every boundary name of the contract is implemented and accepted (boundary conditions:
+// docs/boundary-conditions.md); a misspelt one is refused (BadInput tests above).
+TEST(CaseDictionariesBoundary, LustAndIntegralAccepted) {
     const auto dir = std::filesystem::temp_directory_path() / ("sph_unimpl_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto file = dir / "sphSchemes";
     std::ofstream(file) << "kernel: wendlandC2\nboundary: integral\n";
-    try {
-        sph::readSchemes(file);
-        ADD_FAILURE() << "integral accepted";
-    } catch (const sph::InputError& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find(file.string() + ":2"), std::string::npos) << m;
-        EXPECT_NE(m.find("boundary"), std::string::npos) << m;
-        EXPECT_NE(m.find("not implemented"), std::string::npos) << m;
-    }
+    EXPECT_EQ(sph::readSchemes(file).boundary, sph::BoundaryType::integral);
     std::ofstream(file) << "kernel: wendlandC2\nboundary: lust\n";
     EXPECT_EQ(sph::readSchemes(file).boundary, sph::BoundaryType::lust);
     std::filesystem::remove_all(dir);

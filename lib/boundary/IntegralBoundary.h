@@ -1,0 +1,95 @@
+#pragma once
+// The INTEGRAL (semi-analytical) wall condition at run time (Ferrand et al. 2013, IJNMF 71:446;
+// DESIGN.md section 5; docs/boundary-conditions.md section "INTEGRAL"): the boundary pass that
+// runs before each pair loop of physics/ForceEvaluationIntegral.h. Built once at start-up from
+// constant/boundaryElements (FluidSolver::setIntegralWalls); walls are fixed (u_s = 0).
+//
+// Per force evaluation, in the solver's current particle order:
+//   1. wall pressure of every element s, a Shepard-weighted extrapolation of its fluid
+//      neighbours j with the hydrostatic term (docs, "wall pressure"):
+//        p_s = max(0, sum_j V_j W_sj (p_j + rho_j g.(x_s - x_j)) / sum_j V_j W_sj),
+//        rho_s = rho0 (p_s / B + 1)^(1/gamma)            (the equation of state inverted)
+//   2. for every fluid particle i, over the elements within its support (a cell grid over the
+//      element centres, built once: the elements do not move):
+//        grad gamma_is (eq. I-7), and the surface terms (eqs. I-9, I-10)
+//          S_i = sum_s rho_s (p_i^+/rho_i^2 + p_s/rho_s^2) grad gamma_is,  p_i^+ = max(p_i, 0)
+//          T_i = sum_s (u_i - u_s) . grad gamma_is
+//   3. gamma_i: exactly (eq. I-4, sum of c_s) on anchor evaluations; in between transported
+//      along the particle's path, Ferrand et al.'s d gamma/dt = grad gamma . v integrated with
+//      the trapezoidal rule over the displacement since the last evaluation:
+//          gamma_i += 0.5 (grad gamma_i^old + grad gamma_i^new) . (x_i^new - x_i^old)
+//      (anchorEvery = 1: exact every evaluation, the 2-D default, 0.5 us per pair; in 3-D a pair
+//      costs 7.5 us for gamma and grad gamma together, so gamma is anchored every 20 evaluations).
+// gamma and the transport state are kept by particle id: the cell sort reorders particles
+// without telling the boundary.
+
+#include "boundary/IntegralElements.h"
+#include "boundary/IntegralKernel.h"
+#include "core/ParticleSet.h"
+#include "neighbours/CellGrid.h"
+#include "physics/PhysicsParameters.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+// What the INTEGRAL pair loop reads, per particle in the current order (walls: gamma 1, 0 terms).
+template <int D>
+struct IntegralInput {
+    const Real* gamma = nullptr;        // gamma_i (clamped to [gammaMin, 1])
+    const Vec<D>* surfaceAcc = nullptr; // S_i
+    const Real* surfaceDiv = nullptr;   // T_i
+};
+
+template <int D>
+class IntegralBoundary {
+public:
+    // gamma below this is clamped: a particle that reached gamma < 0.1 has crossed a wall
+    // (flat wall 1/2, 2-D corner 1/4, 3-D corner 1/8); the clamp keeps 1/gamma finite.
+    static constexpr Real gammaMin = Real(0.1);
+
+    // lo, hi: the domain box (the element grid covers it and the elements).
+    IntegralBoundary(BoundaryElementSet<D> elements, const Vec<D>& lo, const Vec<D>& hi);
+
+    // The kernel's exact radial moments (set by the force model, which knows the kernel type).
+    void setKernel(const IntegralKernel<D>& K);
+    void setAnchorEvery(int n) { anchorEvery_ = n < 1 ? 1 : n; }
+    int anchorEvery() const { return anchorEvery_; }
+
+    // The boundary pass (steps 1-3 above) for the current particles; p: pressure per particle,
+    // grid: the particles' cell grid sorted for the current order.
+    const IntegralInput<D>& update(const ParticleSet<D>& P, const std::vector<Real>& p, const CellGrid<D>& grid,
+                                   const PhysicsParameters<D>& prm);
+
+    const BoundaryElementSet<D>& elements() const { return e_; }
+    const IntegralKernel<D>& kernel() const { return K_; }
+    // At the last update, in the order of that update.
+    const std::vector<Real>& gamma() const { return gamma_; }
+    const std::vector<Vec<D>>& gradGamma() const { return gradGamma_; }
+    const std::vector<Real>& elementPressure() const { return pS_; }
+    std::size_t nearWallCount() const { return nearWall_; }   // fluid particles with elements in reach
+    std::size_t pairCount() const { return pairs_; }          // (particle, element) pairs evaluated
+
+private:
+    BoundaryElementSet<D> e_;
+    Vec<D> lo_, hi_;
+    IntegralKernel<D> K_{};
+    std::vector<Real> elemRadius_;           // largest corner distance from the centre
+    CellGrid<D> egrid_;                      // over the element centres
+    std::vector<std::uint32_t> eOrder_;      // element index of each sorted slot
+    int anchorEvery_ = 1;
+    std::int64_t evaluations_ = 0;
+
+    std::vector<Real> pS_, rhoS_;            // per element
+    std::vector<Real> gamma_, div_;          // per particle (current order)
+    std::vector<Vec<D>> gradGamma_, acc_;
+    // By particle id: gamma, grad gamma and position at the last evaluation (the transport).
+    std::vector<Real> gammaById_;
+    std::vector<Vec<D>> gradById_, xById_;
+    std::vector<std::uint8_t> seen_;
+    IntegralInput<D> in_;
+    std::size_t nearWall_ = 0, pairs_ = 0;
+};
+
+} // namespace sph

@@ -1,0 +1,177 @@
+// The INTEGRAL wall condition in the pair loop (boundary/IntegralBoundary.h,
+// physics/ForceEvaluationIntegral.h): a hydrostatic lattice at rest on a flat floor.
+#include "boundary/IntegralBoundary.h"
+#include "boundary/IntegralGamma.h"
+#include "kernels/WendlandC2.h"
+#include "physics/ForceModelIntegral.h"
+#include "physics/TaitEquationOfState.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace sph;
+
+namespace {
+
+struct LatticeResult {
+    Real worstRatio = 0;   // max over checked particles of |a_i| / tol_i
+    Real maxAcc = 0;       // max |a_i| over checked particles [m/s^2]
+    Real maxDelta0 = 0;    // max lattice gradient defect |sum_j V_j grad W_ij - grad gamma_i| [1/m]
+    Real minGamma = 1;
+    int checked = 0;
+};
+
+// Fluid lattice of spacing dp on a floor z = 0 (one segment per dp, x in [-1.2, 1.2]),
+// x in [-1, 1], depth H, hydrostatic p = rho0 g (H - z) with rho from the equation of state,
+// V_j = dp^2 exactly (m_j = rho_j dp^2), at rest. Checked: particles with |x| < 0.2 within the
+// support of the floor (far from the lattice's open sides and top).
+LatticeResult hydrostaticLattice(Real hOverDp, Real tolFactor) {
+    const Real dp = 0.02, H = 0.5, g = 9.81, rho0 = 1000;
+    PhysicsParameters<2> prm;
+    prm.rho0 = rho0;
+    prm.gamma = 7;
+    prm.c0 = 10 * std::sqrt(g * H);
+    prm.B = prm.c0 * prm.c0 * rho0 / prm.gamma;
+    prm.gravity = Vec2{0, -g};
+    prm.h = hOverDp * dp;
+    prm.eta2 = 0.01 * prm.h * prm.h;
+    prm.alpha = 0.01;
+    const TaitEquationOfState eos{prm.rho0, prm.gamma, prm.B, prm.c0};
+
+    BoundaryElementSet<2> e;
+    e.patches = {"floor"};
+    for (int k = 0; k < 120; ++k) {
+        const Real x0 = -1.2 + k * dp;   // a -> b right to left: normal (0, 1), into the fluid
+        e.add({Vec2{x0 + dp, 0}, Vec2{x0, 0}}, 0);
+    }
+    ParticleSet<2> P;
+    const int nx = 100, nz = int(std::lround(H / dp));
+    std::int64_t id = 0;
+    for (int iz = 0; iz < nz; ++iz)
+        for (int ix = 0; ix < nx; ++ix) {
+            const Vec2 x{-1 + (ix + 0.5) * dp, (iz + 0.5) * dp};
+            const Real rho = eos.density(rho0 * g * (H - x[1]));
+            P.push_back(x, Vec2{0, 0}, rho, rho * dp * dp, prm.h, ParticleType::fluid, id++);
+        }
+    const Vec2 lo{-1.3, -0.1}, hi{1.3, H + 0.2};
+    Schemes s;
+    s.boundary = BoundaryType::integral;
+    s.densityDiffusion = DensityDiffusionType::none;
+    ViscositySettings vs;
+    IntegralBoundary<2> boundary(e, lo, hi);
+    const auto model = makeIntegralForceModel<2>(s, vs, prm, &boundary);
+    CellGrid<2> grid;
+    grid.setup(lo, hi, model->support() * Real(1.05), 2);
+    std::vector<std::uint32_t> perm;
+    grid.sort(P.x, perm);
+    ParticleSet<2> Q;
+    for (auto k : perm) Q.push_back(P.x[k], P.v[k], P.rho[k], P.mass[k], P.h[k], ParticleType::fluid, P.id[k]);
+    std::vector<Real> p(Q.size()), c(Q.size());
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+        p[i] = eos.pressure(Q.rho[i]);
+        c[i] = eos.soundSpeed(Q.rho[i]);
+    }
+    ForceResult<2> out;
+    model->evaluate(ForceInput<2>{Q, p, c, grid, prm, nullptr}, out);
+
+    // Tolerance per particle, from the lattice's own quadrature error. Under a uniform
+    // pressure the continuous operator (I-9) is exact, so the uniform part p_i of the pressure
+    // leaves (1/gamma_i) (2 p_i / rho_i) delta0_i, delta0_i = |sum_j V_j grad W_ij - grad gamma_i|
+    // (the lattice-vs-gamma defect, computed here from the lattice and the exact grad gamma);
+    // the hydrostatic variation p_j - p_i ~ rho g |x_ij| over the support adds a lattice error
+    // of the first moment, bounded by g times the largest lattice-vs-gamma discrepancy
+    // measured at h/dp = 1.3 (3.1e-2, docs/formulation.md) with a safety factor 3: 0.1 g.
+    const WendlandC2<2> W(prm.h);
+    const IntegralKernel<2> K = integralKernel(W);
+    LatticeResult r;
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+        const Vec2 xi = Q.x[i];
+        if (std::fabs(xi[0]) > 0.2 || xi[1] > K.R) continue;
+        Vec2 lat = Vec2::zero();
+        for (std::size_t j = 0; j < Q.size(); ++j) {
+            const Vec2 xij = xi - Q.x[j];
+            const Real rr = norm(xij);
+            if (rr > 0 && rr < W.support()) lat += (dp * dp * W.F(rr)) * xij;
+        }
+        const Real gam = gammaAt<2>(K, xi, e);
+        const Real delta0 = norm(lat - gradGammaAt<2>(K, xi, e));
+        const Real tol = tolFactor * ((2 * p[i] / Q.rho[i]) * delta0 / gam + Real(0.1) * g);
+        const Real a = norm(out.acc[i]);
+        r.worstRatio = std::max(r.worstRatio, a / tol);
+        r.maxAcc = std::max(r.maxAcc, a);
+        r.maxDelta0 = std::max(r.maxDelta0, delta0);
+        r.minGamma = std::min(r.minGamma, gam);
+        ++r.checked;
+        // the boundary pass's gamma is the exact one (anchorEvery 1)
+        EXPECT_NEAR(boundary.gamma()[i], std::max(gam, IntegralBoundary<2>::gammaMin), 1e-12);
+    }
+    std::printf("h/dp %.1f: %d near-wall particles, max |a| = %.4g m/s^2 (%.3g g), max delta0 = %.3g 1/m, "
+                "min gamma %.4f, worst |a|/tol %.3f\n",
+                double(hOverDp), r.checked, double(r.maxAcc), double(r.maxAcc / g), double(r.maxDelta0),
+                double(r.minGamma), double(r.worstRatio));
+    return r;
+}
+
+} // namespace
+
+// The pressure-gradient surface term balances gravity on a hydrostatic lattice next to a flat
+// wall within the lattice's own quadrature error, and the balance improves with h/dp.
+TEST(IntegralBoundary2D, HydrostaticLatticeAtRest) {
+    const LatticeResult a = hydrostaticLattice(1.3, 1);
+    const LatticeResult b = hydrostaticLattice(2, 1);
+    const LatticeResult c = hydrostaticLattice(4, 1);
+    for (const auto* r : {&a, &b, &c}) {
+        EXPECT_GT(r->checked, 20);
+        EXPECT_LT(r->worstRatio, 1);
+        // the lowest row (z = dp/2) sees the floor: 1/2 < gamma < 1 (1/2 on the floor itself)
+        EXPECT_GT(r->minGamma, 0.5);
+        EXPECT_LT(r->minGamma, 0.99);
+    }
+    EXPECT_LT(c.maxAcc, a.maxAcc);
+}
+
+// gamma transported along a particle's path (anchorEvery > 1: Ferrand et al.'s d gamma/dt =
+// grad gamma . v with the trapezoidal rule over each displacement) against the exact gamma.
+// Path: from 0.95 R above a floor down to 0.3 dp, drifting sideways, in 60 steps. The
+// trapezoidal rule's error per step is |dx|^3 |gamma'''| / 12 with |gamma'''| ~ 10 / h^3
+// (Wendland C2; the 1-D marginal's third derivative), so over the path of length ~R in steps
+// of R/60: 60 (R/60)^3 10 / (12 h^3) = 2.6e-3 (R = 2h); the bound asserted is 5e-3.
+TEST(IntegralBoundary2D, TransportedGammaFollowsExact) {
+    const Real dp = 0.02, h = 1.3 * dp;
+    PhysicsParameters<2> prm;
+    prm.rho0 = 1000;
+    prm.gamma = 7;
+    prm.c0 = 20;
+    prm.B = prm.c0 * prm.c0 * prm.rho0 / prm.gamma;
+    prm.h = h;
+    BoundaryElementSet<2> e;
+    e.patches = {"floor"};
+    for (int k = 0; k < 40; ++k) e.add({Vec2{-0.4 + (k + 1) * dp, 0}, Vec2{-0.4 + k * dp, 0}}, 0);
+    const WendlandC2<2> W(h);
+    const IntegralKernel<2> K = integralKernel(W);
+    const Vec2 lo{-0.5, -0.1}, hi{0.5, 0.5};
+    IntegralBoundary<2> b(e, lo, hi);
+    b.setKernel(K);
+    b.setAnchorEvery(1000000);   // exact once, at the first update, then transported only
+    CellGrid<2> grid;
+    grid.setup(lo, hi, W.support() * Real(1.05), 2);
+    ParticleSet<2> P;
+    P.push_back(Vec2{0, 0.95 * K.R}, Vec2{0, 0}, prm.rho0, prm.rho0 * dp * dp, h, ParticleType::fluid, 0);
+    std::vector<Real> p(1, 0);
+    std::vector<std::uint32_t> perm;
+    Real worst = 0;
+    const int steps = 60;
+    for (int k = 0; k <= steps; ++k) {
+        const Real s = Real(k) / steps;
+        P.x[0] = Vec2{0.3 * dp * s, (0.95 * K.R) * (1 - s) + 0.3 * dp * s};
+        grid.sort(P.x, perm);
+        b.update(P, p, grid, prm);
+        worst = std::max(worst, std::fabs(b.gamma()[0] - gammaAt<2>(K, P.x[0], e)));
+    }
+    std::printf("transported gamma: worst |gamma - exact| = %.3g over %d steps\n", double(worst), steps);
+    EXPECT_LT(worst, 5e-3);
+    // it did reach the wall region (gamma 1 far away, 1/2 on the wall; 0.67 at 0.3 dp here)
+    EXPECT_LT(b.gamma()[0], 0.75);
+}
