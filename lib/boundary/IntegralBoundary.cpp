@@ -2,6 +2,7 @@
 #include "boundary/IntegralBoundary.h"
 
 #include "boundary/IntegralGamma.h"
+#include "boundary/IntegralSegmentClosedForm.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,24 @@ namespace sph {
 
 namespace {
 constexpr std::uint8_t fluidType = static_cast<std::uint8_t>(ParticleType::fluid);
+
+// Whether the foot of x on the element's plane (at signed distance d) lies on the element.
+template <int D>
+bool footOnElement(const Vec<D>& x, const Vec<D>* v, const Vec<D>& n, Real d) {
+    const Vec<D> p = x - n * d;
+    if constexpr (D == 2) {
+        const Vec<D> t = v[1] - v[0];
+        const Real u = dot(p - v[0], t);
+        return u >= 0 && u <= dot(t, t);
+    } else {
+        for (int k = 0; k < 3; ++k) {   // p on the inner side of every edge
+            const Vec3 e = v[(k + 1) % 3] - v[k];
+            if (dot(integral::cross(e, p - v[k]), n) < 0) return false;
+        }
+        return true;
+    }
 }
+} // namespace
 
 template <int D>
 IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<D>& lo, const Vec<D>& hi)
@@ -94,8 +112,9 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     div_.resize(n);
     gradGamma_.resize(n);
     acc_.resize(n);
-    std::size_t nearWall = 0, pairs = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : nearWall, pairs)
+    std::size_t nearWall = 0, pairs = 0, repelled = 0;
+    safetyStrength_ = prm.c0 * prm.c0 / (4 * safetyDistance_);   // c0^2 / dp
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : nearWall, pairs, repelled)
     for (std::size_t i = 0; i < n; ++i) {
         gamma_[i] = 1;
         div_[i] = 0;
@@ -116,17 +135,27 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         Vec<D> gg = Vec<D>::zero(), S = Vec<D>::zero();
         Real T = 0;
         std::size_t np = 0;
+        Real dNear = safetyDistance_;   // nearest element plane with the foot on the element
+        Vec<D> nNear = Vec<D>::zero();
         egrid_.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t en) {
             for (std::uint32_t k = b; k < en; ++k) {
                 const std::uint32_t s = eOrder_[k];
                 if (norm(xi - e_.centre[s]) - elemRadius_[s] >= K_.R) continue;
                 const Vec<D>* v = e_.vertices[s].data();
-                const Vec<D> ggs = gradGammaElement<D>(K_, xi, v, e_.normal[s]);
+                // 2-D: int_s W dS in closed form (IntegralSegmentClosedForm.h); 3-D: eq. I-8
+                Vec<D> ggs;
+                if constexpr (D == 2) ggs = e_.normal[s] * wIntegralSegmentClosed(K_, xi, v[0], v[1], e_.normal[s]);
+                else ggs = gradGammaElement<D>(K_, xi, v, e_.normal[s]);
                 if (exact) defect += gammaDefectElement<D>(K_, xi, v, e_.normal[s]);
                 gg += ggs;
                 const Real rs = rhoS_[s];
                 S += ggs * (rs * (pri + pS_[s] / (rs * rs)));
                 T += dot(ui, ggs);   // u_s = 0: fixed walls
+                const Real ds = dot(xi - v[0], e_.normal[s]);
+                if (ds < dNear && footOnElement<D>(xi, v, e_.normal[s], ds)) {
+                    dNear = ds;
+                    nNear = e_.normal[s];
+                }
                 ++np;
             }
         });
@@ -140,6 +169,13 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         seen_[id] = 1;
         gamma_[i] = gam;
         gradGamma_[i] = gg;
+        // Impermeability safeguard (Monaghan 1994's repulsive wall force, only inside dp/4 of a
+        // wall; docs/boundary-conditions.md "INTEGRAL"): gamma_i acceleration (c0^2/dp)(1 - d/d0)^2 n.
+        if (dNear < safetyDistance_) {
+            const Real q = 1 - dNear / safetyDistance_;
+            S += nNear * (gam * safetyStrength_ * q * q);
+            ++repelled;
+        }
         acc_[i] = S;
         div_[i] = T;
         nearWall += np > 0;
@@ -147,6 +183,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     }
     nearWall_ = nearWall;
     pairs_ = pairs;
+    repelled_ += repelled;
     in_.gamma = gamma_.data();
     in_.surfaceAcc = acc_.data();
     in_.surfaceDiv = div_.data();

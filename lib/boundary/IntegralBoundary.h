@@ -55,6 +55,12 @@ public:
     // The kernel's exact radial moments (set by the force model, which knows the kernel type).
     void setKernel(const IntegralKernel<D>& K);
     void setAnchorEvery(int n) { anchorEvery_ = n < 1 ? 1 : n; }
+    // Impermeability safeguard: a fluid particle closer than d0 = dp/4 to a wall element (foot
+    // on the element) gets the extra acceleration (c0^2/dp)(1 - d/d0)^2 n (Monaghan 1994's
+    // repulsive boundary force, short-ranged). At rest particles sit near dp/2 and never feel
+    // it; in a dam break's run-up a few particles reach it (repelledCount()). 0: off.
+    void setSafetyDistance(Real d0) { safetyDistance_ = d0; }
+    std::size_t repelledCount() const { return repelled_; }   // (particle, evaluation) events so far
     int anchorEvery() const { return anchorEvery_; }
 
     // The boundary pass (steps 1-3 above) for the current particles; p: pressure per particle,
@@ -89,7 +95,8 @@ private:
     std::vector<Vec<D>> gradById_, xById_;
     std::vector<std::uint8_t> seen_;
     IntegralInput<D> in_;
-    std::size_t nearWall_ = 0, pairs_ = 0;
+    std::size_t nearWall_ = 0, pairs_ = 0, repelled_ = 0;
+    Real safetyDistance_ = 0, safetyStrength_ = 0;
 };
 
 } // namespace sph

@@ -69,15 +69,22 @@ SPH_HOST_DEVICE inline void addLustFictitious(const LustInput<D>& L, std::size_t
         Real phiK[kLustBatch];
         for (int q0 = 0; q0 < L.count; q0 += kLustBatch) {
             const int q1 = std::min(L.count, q0 + kLustBatch);
-            // branch-free compaction of the stencil points inside the support and in the solid
-            int nk = 0;
+            // branch-free compaction, twice: the stencil points inside the support (a distance
+            // test, about half of the table in 3-D), then those of them in the solid (one
+            // interpolation each)
+            int ns = 0;
             for (int q = q0; q < q1; ++q) {
-                const Vec<D> xk = centre + L.offset[q];
-                const Real phi = L.field->value(xk);
-                const Real r2 = norm2(xi - xk);
+                const Real r2 = norm2(xi - (centre + L.offset[q]));
+                kept[ns] = q;
+                ns += (r2 < L.support2) & (r2 > L.selfR2);
+            }
+            int nk = 0;
+            for (int t = 0; t < ns; ++t) {
+                const int q = kept[t];
+                const Real phi = L.field->value(centre + L.offset[q]);
                 kept[nk] = q;
                 phiK[nk] = phi;
-                nk += (phi < 0) & (r2 < L.support2) & (r2 > L.selfR2);
+                nk += phi < 0;
             }
             for (int t = 0; t < nk; ++t) {
                 const Vec<D> xik = xi - (centre + L.offset[kept[t]]);

@@ -85,9 +85,10 @@ public:
     // boundary: integral: the wall surfaces' boundary elements (constant/boundaryElements) bind
     // the INTEGRAL force model (physics/ForceModelIntegral.h, boundary/IntegralBoundary.h); call
     // once before the first prepareStep. anchorEvery: exact gamma every that many evaluations,
-    // transported in between (1: always exact).
+    // transported in between (1: always exact); dp: the lattice spacing (the impermeability
+    // safeguard acts within dp/4 of a wall, boundary/IntegralBoundary.h).
     void setIntegralWalls(BoundaryElementSet<D> elements, const Schemes& schemes, const ViscositySettings& viscosity,
-                          int anchorEvery);
+                          int anchorEvery, Real dp);
     const IntegralBoundary<D>* integral() const { return integral_.get(); }   // null unless boundary: integral
 
     // Variable resolution (system/refinementDict): switches to the variable-h force model
@@ -149,6 +150,7 @@ private:
     std::unique_ptr<ResolutionAdapter<D>> adapter_;   // variable resolution only
     Real gridH_ = 0;                     // the h the cell grid is sized for (>= the largest h)
     Real hMin_ = 0;                      // the smallest h (laminar time-step limit)
+    Real baseMass_ = 0;                  // nominal level-0 mass (smoothing-length relaxation)
     void sizeGridForLargestH();
 };
 

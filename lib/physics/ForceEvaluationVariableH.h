@@ -17,6 +17,17 @@
 // The pair is cut at max(support_i, support_j): each kernel is zero beyond its own support.
 // The cell grid must be sized for the largest support in the set (the solver does this).
 //
+// Candidates: the cells are sized for the largest support, so a refined particle scanning the
+// full (2k+1)^D stencil tests 4x (level 1) to 16x (level 2) as many candidates as it has
+// neighbours in 2-D. Each particle i scans instead only the cells that meet the box
+// |x - x_i|_inf <= R_i, R_i = max(support_i, reach(cell of x_i)) + skin, where reach(c) is the
+// largest support held by any cell within k cells of c (a max filter of the per-cell largest
+// support, prepareVariableHScales) and skin = k cellSize - largest support, the grid's margin
+// for the particles' move since the sort. A pair interacts when r_ij < max(support_i,
+// support_j); j's cell lies within k cells of i's whenever that holds, so reach >= support_j
+// and the box holds every partner. The pairs visited, and their order, are those of the full
+// stencil: the result is bit-identical, only candidates that fail the cut are skipped.
+//
 // The time-step quantities are returned normalised to h0 so that the solver's uniform formulae
 // give the most restrictive particle: maxAcc = max |a_i| h0/h_i (dt_f = sqrt(h0/maxAcc)),
 // maxSound = max c_i h0/h_i, maxMu = max mu_i h0/h_i (dt_cv = h0/(maxSound + maxMu), a lower
@@ -44,14 +55,19 @@ struct VariableHScales {
     std::vector<Real> s;      // h0 / h_i
     std::vector<Real> sF;     // (h0 / h_i)^(D+2): the factor of F
     std::vector<Real> sup2;   // support(h_i)^2
+    std::vector<Real> reach2; // per cell: (largest support within k cells)^2
+    std::vector<Real> tmp;    // per cell: scratch of the max filter
+    Real skin = 0;            // k cellSize - largest support
 };
 
 template <int D>
-void prepareVariableHScales(const ParticleSet<D>& P, Real h0, Real support0, VariableHScales& sc) {
+void prepareVariableHScales(const ParticleSet<D>& P, const CellGrid<D>& grid, Real h0, Real support0,
+                            VariableHScales& sc) {
     const std::size_t n = P.size();
     sc.s.resize(n);
     sc.sF.resize(n);
     sc.sup2.resize(n);
+    Real maxSup2 = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const Real s = h0 / P.h[i];
         Real sF = s * s;
@@ -60,6 +76,67 @@ void prepareVariableHScales(const ParticleSet<D>& P, Real h0, Real support0, Var
         sc.s[i] = s;
         sc.sF[i] = sF;
         sc.sup2[i] = sup * sup;
+        maxSup2 = std::max(maxSup2, sup * sup);
+    }
+    // Per-cell largest support (particles are in cell order), then a separable max filter of
+    // half-width k along each axis: reach2[c] = max over the (2k+1)^D cells around c.
+    const std::size_t nc = static_cast<std::size_t>(grid.cellCount());
+    const std::uint32_t* st = grid.cellStart().data();
+    sc.reach2.assign(nc, 0);
+    sc.tmp.resize(nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+        Real m = 0;
+        for (std::uint32_t j = st[c]; j < st[c + 1]; ++j) m = std::max(m, sc.sup2[j]);
+        sc.reach2[c] = m;
+    }
+    const int k = grid.cellsPerRadius();
+    const int* na = grid.cellsPerAxis();
+    std::size_t stride = 1;
+    for (int a = 0; a < D; ++a) {
+        sc.tmp.swap(sc.reach2);
+        const std::int64_t len = na[a];
+        const std::size_t str = stride;
+        for (std::size_t c = 0; c < nc; ++c) {
+            const std::int64_t ca = static_cast<std::int64_t>((c / str) % static_cast<std::size_t>(len));
+            const std::int64_t d0 = ca - k > 0 ? -k : -ca;
+            const std::int64_t d1 = ca + k < len ? k : len - 1 - ca;
+            Real m = 0;
+            for (std::int64_t d = d0; d <= d1; ++d)
+                m = std::max(m, sc.tmp[static_cast<std::size_t>(static_cast<std::int64_t>(c) + d * static_cast<std::int64_t>(str))]);
+            sc.reach2[c] = m;
+        }
+        stride *= static_cast<std::size_t>(len);
+    }
+    sc.skin = std::max(Real(0), k * grid.cellSize() - std::sqrt(maxSup2));
+}
+
+// Calls fn(begin, end) for the particle range of each stencil row of the cells that meet the
+// box |x - xi|_inf <= R, in the order of CellGrid::forEachNeighbourRange (a subset of its cells).
+template <int D, class Fn>
+inline void forEachRangeWithin(const CellGrid<D>& g, const Vec<D>& xi, Real R, Fn&& fn) {
+    const int k = g.cellsPerRadius();
+    const int* n = g.cellsPerAxis();
+    const std::uint32_t* st = g.cellStart().data();
+    int lo[D], hi[D];
+    for (int a = 0; a < D; ++a) {
+        const int c = g.coord(xi, a);
+        Vec<D> xm = xi, xp = xi;
+        xm[a] -= R;
+        xp[a] += R;
+        lo[a] = std::max(g.coord(xm, a), c - k);
+        hi[a] = std::min(g.coord(xp, a), c + k);
+    }
+    if constexpr (D == 2) {
+        for (int y = lo[1]; y <= hi[1]; ++y) {
+            const std::int64_t row = std::int64_t(y) * n[0];
+            fn(st[row + lo[0]], st[row + hi[0] + 1]);
+        }
+    } else {
+        for (int z = lo[2]; z <= hi[2]; ++z)
+            for (int y = lo[1]; y <= hi[1]; ++y) {
+                const std::int64_t row = (std::int64_t(z) * n[1] + y) * n[0];
+                fn(st[row + lo[0]], st[row + hi[0] + 1]);
+            }
     }
 }
 
@@ -145,7 +222,9 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
             nb = 0;
         };
         const Real selfR2 = Real(1e-18) * support0 * support0;
-        in.grid.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t e) {
+        const Real reach2i = sc.reach2[static_cast<std::size_t>(in.grid.cellOf(xi))];
+        const Real Ri = std::sqrt(sup2i > reach2i ? sup2i : reach2i) + sc.skin;
+        forEachRangeWithin(in.grid, xi, Ri, [&](std::uint32_t b, std::uint32_t e) {
             for (std::uint32_t j = b; j < e; ++j) {
                 const Real r2 = norm2(xi - x[j]);
                 batch[nb] = j;

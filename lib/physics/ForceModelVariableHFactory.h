@@ -14,7 +14,7 @@ public:
     VariableHForceModel(Kernel<D> k, Viscosity v, Diffusion d, const char* kernelName)
         : kernel_(k), visc_(v), diff_(d), kernelName_(kernelName) {}
     void evaluate(const ForceInput<D>& in, ForceResult<D>& out) const override {
-        prepareVariableHScales<D>(in.particles, in.prm.h, kernel_.support(), scales_);
+        prepareVariableHScales<D>(in.particles, in.grid, in.prm.h, kernel_.support(), scales_);
         evaluateForcesVariableH<D>(in, kernel_, visc_, diff_, scales_, out);
     }
     Real support() const override { return kernel_.support(); }

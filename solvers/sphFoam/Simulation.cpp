@@ -142,10 +142,10 @@ public:
             const fs::path be = s.caseDir / "constant" / "boundaryElements";
             if (!fs::exists(be))
                 throw RunError(be.string() + " is missing: boundary integral needs the wall boundary elements (re-run sphPreProcess)");
-            // gamma exactly at every evaluation in 2-D (0.5 us per particle-element pair); in 3-D
-            // (7.5 us per pair) exactly every 20 evaluations, transported in between
+            // gamma exactly every 10 evaluations in 2-D, every 20 in 3-D (7.5 us per pair),
+            // transported in between (error 5e-5 over 60 steps: IntegralBoundaryTest)
             // (boundary/IntegralBoundary.h, docs/boundary-conditions.md "INTEGRAL").
-            solver_->setIntegralWalls(readBoundaryElements<D>(be), s.schemes, s.physics.viscosity, D == 2 ? 1 : 20);
+            solver_->setIntegralWalls(readBoundaryElements<D>(be), s.schemes, s.physics.viscosity, D == 2 ? 10 : 20, dp);
         }
         if (s.refinement)   // system/refinementDict: the variable-h loop and the adapt step
             solver_->enableRefinement(*s.refinement, s.schemes, s.physics.viscosity,
@@ -282,6 +282,10 @@ public:
         out << "Mass: initial " << std::setprecision(12) << initialMass << " kg, final " << finalMass
             << " kg (change from excluded particles only)\n"
             << std::setprecision(6);
+        if (const auto* b = solver_->integral())   // boundary: integral
+            out << "INTEGRAL walls: " << b->elements().size() << " boundary elements, gamma exact every "
+                << b->anchorEvery() << " evaluation(s); impermeability safeguard (within dp/4 of a wall) acted "
+                << b->repelledCount() << " time(s) (particle x evaluation)\n";
         TimingBreakdown tb;
         tb.neighbours = solver_->timings().neighbours;
         tb.interactions = solver_->timings().interactions;

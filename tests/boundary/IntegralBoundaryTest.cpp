@@ -2,6 +2,9 @@
 // physics/ForceEvaluationIntegral.h): a hydrostatic lattice at rest on a flat floor.
 #include "boundary/IntegralBoundary.h"
 #include "boundary/IntegralGamma.h"
+#include "boundary/IntegralSegmentClosedForm.h"
+#include "kernels/CubicSpline.h"
+#include "kernels/QuinticSpline.h"
 #include "kernels/WendlandC2.h"
 #include "physics/ForceModelIntegral.h"
 #include "physics/TaitEquationOfState.h"
@@ -174,4 +177,33 @@ TEST(IntegralBoundary2D, TransportedGammaFollowsExact) {
     EXPECT_LT(worst, 5e-3);
     // it did reach the wall region (gamma 1 far away, 1/2 on the wall; 0.67 at 0.3 dp here)
     EXPECT_LT(b.gamma()[0], 0.75);
+}
+
+// The closed form of int_s W dS over a segment used by the solver's boundary pass equals the
+// adaptive quadrature of the geometric core (1e-13) for every kernel, at distances from 0 to
+// beyond the support and segments cut by the support and by the knots: to 1e-10 / h
+// (round-off of the recurrence at q <= 3, terms up to q^11).
+TEST(IntegralBoundary2D, ClosedFormSegmentIntegralMatchesQuadrature) {
+    const Real h = 0.026;
+    const IntegralKernel<2> ks[3] = {integralKernel(WendlandC2<2>(h)), integralKernel(CubicSpline<2>(h)),
+                                     integralKernel(QuinticSpline<2>(h))};
+    const Vec2 n{0, 1};
+    Real worst = 0;
+    int nonzero = 0;
+    for (const auto& K : ks)
+        for (int id = 0; id <= 40; ++id)
+            for (int it = -12; it <= 12; ++it) {
+                const Real d = (id == 0 ? 0 : (id < 5 ? 1e-3 * id : 0.08 * id)) * h;
+                const Vec2 x{0.23 * it * h, d};
+                for (Real len : {Real(0.3) * h, Real(1.0) * h, Real(7.0) * h}) {
+                    const Vec2 a{0.1 * h + len, 0}, b{0.1 * h, 0};   // normal (0, 1)
+                    const Real ref = wIntegralSegment(K, x, a, b, n);
+                    const Real got = wIntegralSegmentClosed(K, x, a, b, n);
+                    worst = std::max(worst, std::fabs(got - ref) * h);
+                    nonzero += ref > 0;
+                }
+            }
+    std::printf("closed-form segment integral: worst |difference| h = %.3g (%d nonzero cases)\n", double(worst), nonzero);
+    EXPECT_GT(nonzero, 1000);
+    EXPECT_LT(worst, 1e-10);
 }

@@ -237,3 +237,12 @@ sph_case_run(physics_integral_damBreak2D physics ${T}/damBreak/damBreak2D
   system/sphSchemes:boundary=integral system/controlDict:writeInterval=0.05)
 sph_case_check(physics_integral_damBreak2D_inside physics_integral_damBreak2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_integral_damBreak2D 0 0 4 4)
+
+# ---- physics: LUST walls (docs/boundary-conditions.md): no fluid particle crosses a wall of the
+# dam-break tank in the first second (impact on the right wall at t = 0.4 s, run-up, fall-back),
+# at the coarse dp 0.05 (a minute on one thread). Checked: positions inside [0, 4]^2, nothing excluded.
+sph_case_run(physics_lust_damBreak2D physics ${T}/damBreak/damBreak2D
+  system/sphSchemes:boundary=lust system/preProcessDict:dp=0.05 system/controlDict:endTime=1
+  system/controlDict:writeInterval=0.05)
+sph_case_check(physics_lust_damBreak2D_inside physics_lust_damBreak2D physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_lust_damBreak2D 0 0 4 4)
