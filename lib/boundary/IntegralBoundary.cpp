@@ -184,6 +184,14 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     nearWall_ = nearWall;
     pairs_ = pairs;
     repelled_ += repelled;
+    pOverRho2_.resize(n);
+    volume_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        pOverRho2_[i] = p[i] / (P.rho[i] * P.rho[i]);
+        volume_[i] = P.mass[i] / P.rho[i];
+    }
+    in_.pOverRho2 = pOverRho2_.data();
+    in_.volume = volume_.data();
     in_.gamma = gamma_.data();
     in_.surfaceAcc = acc_.data();
     in_.surfaceDiv = div_.data();

@@ -40,6 +40,8 @@ struct IntegralInput {
     const Real* gamma = nullptr;        // gamma_i (clamped to [gammaMin, 1])
     const Vec<D>* surfaceAcc = nullptr; // S_i
     const Real* surfaceDiv = nullptr;   // T_i
+    const Real* pOverRho2 = nullptr;    // p_j / rho_j^2 and V_j = m_j / rho_j of every particle,
+    const Real* volume = nullptr;       // computed once per evaluation, not once per pair
 };
 
 template <int D>
@@ -89,6 +91,7 @@ private:
 
     std::vector<Real> pS_, rhoS_;            // per element
     std::vector<Real> gamma_, div_;          // per particle (current order)
+    std::vector<Real> pOverRho2_, volume_;
     std::vector<Vec<D>> gradGamma_, acc_;
     // By particle id: gamma, grad gamma and position at the last evaluation (the transport).
     std::vector<Real> gammaById_;

@@ -331,7 +331,10 @@ void FluidSolver<D>::sizeGridForLargestH() {
     while (hGrid < hMax) hGrid *= Real(1.05);
     if (hGrid != gridH_) {
         gridH_ = hGrid;
-        grid_.setup(domain_.lo, domain_.hi, model_->support() * (hGrid / prm_.h) + skin_, 2);
+        // Cells of a quarter of the largest support: refined particles scan only the cells
+        // their own, smaller support reaches (ForceEvaluationVariableH.h), and with cells half
+        // the uniform size a level-1 particle (support h0) tests about 30 % fewer candidates.
+        grid_.setup(domain_.lo, domain_.hi, model_->support() * (hGrid / prm_.h) + skin_, 4);
     }
 }
 

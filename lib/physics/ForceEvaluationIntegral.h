@@ -35,11 +35,12 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     const Real* rho = P.rho.data();
     const Real* m = P.mass.data();
     const std::uint8_t* type = P.type.data();
-    const Real* p = in.p.data();
     const Real* cs = in.c.data();
     const Real* gammaW = wall.gamma;
     const Vec<D>* sAcc = wall.surfaceAcc;
     const Real* sDiv = wall.surfaceDiv;
+    const Real* pr2 = wall.pOverRho2;
+    const Real* vol = wall.volume;
     const Real support2 = kernel.support() * kernel.support();
     const Real eta2 = in.prm.eta2;
     const Real h = in.prm.h;
@@ -59,7 +60,7 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
         const Vec<D> xi = x[i];
         const Vec<D> vi = v[i];
         const Real rhoi = rho[i];
-        const Real pri = p[i] / (rhoi * rhoi);
+        const Real pri = pr2[i];
         Vec<D> acc = Vec<D>::zero();
         Real div = 0, diff = 0, muI = 0;
 
@@ -75,9 +76,9 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
                 const Vec<D> vij = vi - v[j];
                 const Real vDotX = dot(vij, xij);
                 const Real mj = m[j], rhoj = rho[j];
-                div += (mj / rhoj) * vDotX * F;
+                div += vol[j] * vDotX * F;
                 PairContext<D> c{xij, vij, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rhoj, ci, cs[j], mj};
-                acc -= (mj * (pri + p[j] / (rhoj * rhoj)) * F) * xij;
+                acc -= (mj * (pri + pr2[j]) * F) * xij;
                 visc.addAcceleration(c, acc);
                 diff += diffusion.rate(c, g);
                 muI = std::max(muI, std::fabs(h * vDotX * c.invR2Eta2));

@@ -219,7 +219,7 @@ sph_case_check(physics_integralTank2D_hydrostatic physics_integralTank2D physics
   $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_integralTank2D 2 0.02 0.05 0 0.6 0)
 sph_case_check(physics_integralTank2D_inside physics_integralTank2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_integralTank2D 0 0 0.6 0.8)
-# the same at the default h/dp 1.3: measured 5.7 % at 2 s (the pressure gradient of the lattice
+# the same at the default h/dp 1.3: measured 6.2 % at 2 s (the pressure gradient of the lattice
 # sum is biased by about 4 % at this h/dp; the seed needed h/dp 4 for accuracy). The bound 7 %
 # only guards this documented figure against regression; it claims no accuracy.
 sph_case_run(physics_integralTank2D_h13 physics ${IT} system/sphSchemes:hOverDp=1.3)
