@@ -45,6 +45,7 @@ IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<
 template <int D>
 void IntegralBoundary<D>::setKernel(const IntegralKernel<D>& K) {
     K_ = K;
+    if constexpr (D == 2) nCoef_ = integral::kernelCoefficientCount(K_);
     // Element grid: cells one (support + largest element radius) wide, so that every element
     // with a point inside the support of x has its centre in the 3^D cells around x.
     Real rMax = 0;
@@ -144,7 +145,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                 const Vec<D>* v = e_.vertices[s].data();
                 // 2-D: int_s W dS in closed form (IntegralSegmentClosedForm.h); 3-D: eq. I-8
                 Vec<D> ggs;
-                if constexpr (D == 2) ggs = e_.normal[s] * wIntegralSegmentClosed(K_, xi, v[0], v[1], e_.normal[s]);
+                if constexpr (D == 2) ggs = e_.normal[s] * wIntegralSegmentClosed(K_, nCoef_, xi, v[0], v[1], e_.normal[s]);
                 else ggs = gradGammaElement<D>(K_, xi, v, e_.normal[s]);
                 if (exact) defect += gammaDefectElement<D>(K_, xi, v, e_.normal[s]);
                 gg += ggs;

@@ -83,6 +83,7 @@ private:
     BoundaryElementSet<D> e_;
     Vec<D> lo_, hi_;
     IntegralKernel<D> K_{};
+    int nCoef_ = integral::kMaxCoef;         // 2-D closed form: coefficients of W in use
     std::vector<Real> elemRadius_;           // largest corner distance from the centre
     CellGrid<D> egrid_;                      // over the element centres
     std::vector<std::uint32_t> eOrder_;      // element index of each sorted slot

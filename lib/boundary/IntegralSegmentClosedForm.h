@@ -17,31 +17,43 @@ namespace sph {
 
 namespace integral {
 
-// sum_j c_j I_j(t) for one kernel piece (d, t in units of h).
-SPH_HOST_DEVICE inline Real segmentPrimitive(const Real* c, Real d, Real t) {
-    const Real d2 = d * d, r = std::sqrt(d2 + t * t);
+// sum_{j < nc} c_j I_j(t) for one kernel piece (d, t in units of h); nc: one past the highest
+// nonzero coefficient (6 for the kernels of lib/kernels: degree 5).
+SPH_HOST_DEVICE inline Real segmentPrimitive(const Real* c, int nc, Real d, Real t) {
+    constexpr Real inv[kMaxCoef + 1] = {1, 1, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6,
+                                        1.0 / 7, 1.0 / 8, 1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12};
+    const Real d2 = d * d, r2 = d2 + t * t, r = std::sqrt(r2);
     Real even = t;                                     // I_0
     Real odd = Real(0.5) * (t * r + (d > 0 ? d2 * std::asinh(t / d) : 0));   // I_1
-    Real rk = r;                                       // r^k for the current odd k
-    Real rEven = 1;                                    // r^k for the current even k
-    Real s = c[0] * even + c[1] * odd;
-    for (int k = 2; k < kMaxCoef; ++k) {
+    Real rOdd = r, rEven = 1;                          // r^k for the current odd / even k
+    Real s = c[0] * even + (nc > 1 ? c[1] * odd : 0);
+    for (int k = 2; k < nc; ++k) {
         if (k % 2 == 0) {
-            rEven *= r * r;
-            even = (t * rEven + k * d2 * even) / (k + 1);
+            rEven *= r2;
+            even = (t * rEven + k * d2 * even) * inv[k + 1];
             s += c[k] * even;
         } else {
-            rk *= r * r;
-            odd = (t * rk + k * d2 * odd) / (k + 1);
+            rOdd *= r2;
+            odd = (t * rOdd + k * d2 * odd) * inv[k + 1];
             s += c[k] * odd;
         }
     }
     return s;
 }
 
+// One past the highest nonzero coefficient of W over the kernel's pieces.
+inline int kernelCoefficientCount(const IntegralKernel<2>& K) {
+    int nc = 1;
+    for (int p = 0; p < K.nPieces; ++p)
+        for (int j = 0; j < kMaxCoef; ++j)
+            if (K.w[p][j] != 0 && j + 1 > nc) nc = j + 1;
+    return nc;
+}
+
 } // namespace integral
 
-SPH_HOST_DEVICE inline Real wIntegralSegmentClosed(const IntegralKernel<2>& K, const Vec2& x, const Vec2& a,
+// nc: integral::kernelCoefficientCount(K) (computed once per kernel).
+SPH_HOST_DEVICE inline Real wIntegralSegmentClosed(const IntegralKernel<2>& K, int nc, const Vec2& x, const Vec2& a,
                                                    const Vec2& b, const Vec2& n) {
     const integral::SegmentFrame f = integral::segmentFrame(x, a, b, n);
     const Real ad = std::fabs(f.d);
@@ -66,7 +78,7 @@ SPH_HOST_DEVICE inline Real wIntegralSegmentClosed(const IntegralKernel<2>& K, c
         const Real tm = Real(0.5) * (lo + hi);
         const int piece = K.piece(std::sqrt(f.d * f.d + tm * tm) * K.invH);
         const Real* c = K.w[piece];
-        sum += integral::segmentPrimitive(c, dq, hi * K.invH) - integral::segmentPrimitive(c, dq, lo * K.invH);
+        sum += integral::segmentPrimitive(c, nc, dq, hi * K.invH) - integral::segmentPrimitive(c, nc, dq, lo * K.invH);
         lo = hi;
     }
     return sum * K.h;

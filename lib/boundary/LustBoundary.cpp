@@ -55,8 +55,8 @@ void LustBoundary<D>::build(const ParticleSet<D>& P, const BoundaryParticleData<
     in_.selfR2 = Real(1e-18) * support * support;
     in_.dMin = Real(0.25) * dp;
     in_.rho0 = prm.rho0;
-    in_.rho0OverB = prm.rho0 / prm.B;
     in_.invGamma = 1 / prm.gamma;
+    in_.B = prm.B;
     in_.gravity = prm.gravity;
 }
 

@@ -6,12 +6,12 @@
 // over the stencil points k (boundary/LustStencil.h) inside the support that lie in the solid,
 // phi(x_k) < 0 (boundary/WallDistanceField.h); the ones on the fluid side are discarded.
 // Each kept k has
-//   rho_k = max(rho_i + rho0 [(1 + rho0 g . (x_k - x_i) / B)^(1/gamma) - 1], rho0)
-//           the talk's hydrostatic correction, rho0 [(rho0 g_z x_ik . n / B + 1)^(1/7) - 1], written
-//           with the gravity vector g (so it holds on side and sloping walls too; on a floor,
-//           n = -g/|g|, it is the talk's term with x_ik = x_i - x_k); never below rho0, as DBC
-//           wall particles (a wall above the free surface pulls no fluid to it);
-//   p_k   = B ((rho_k/rho0)^gamma - 1)          Tait equation of state
+//   p_k   = max(p_i + rho_i g . (x_k - x_i), 0) the hydrostatic continuation of p_i, written
+//           with the gravity vector g (so it holds on side and sloping walls too); the talk
+//           corrects the density instead, rho_k = rho_i + rho0 [(rho0 g_z x_ik . n / B + 1)^(1/7)
+//           - 1], which overshoots at depth (lustPressure below); never below 0, as DBC wall
+//           particles (a wall above the free surface pulls no fluid to it);
+//   rho_k = the Tait density of p_k             (series about rho_i, lustDensity)
 //   m_k   = rho_k dp^D
 //   v_k   = -(d_k / d_i) v_i                    Takeda et al. (1994) anti-symmetric mirror
 // for a fixed wall (u_v = 0), with d_i = phi(x_i) the fluid particle's distance to the wall and
@@ -43,16 +43,30 @@ SPH_HOST_DEVICE inline Vec<D> lustCentre(const LustInput<D>& L, const Vec<D>& xi
     return c;
 }
 
-// rho_k from rho_i and x_ik = x_i - x_k. eps = rho0 g . (x_k - x_i) / B is of order 1e-3 over a
-// support (7 g support / c0^2), so the third-order Taylor series of rho0 [(1 + eps)^(1/gamma) - 1]
-// is exact to 0.03 eps^4 rho0 (1e-10 rho0 for eps = 7e-3) and saves a pow() per fictitious
-// particle.
+// p_k, the hydrostatic continuation of i's pressure to the fictitious point:
+//   p_k = max(p_i + rho_i g . (x_k - x_i), 0),   x_ik = x_i - x_k
+// (dp/dz = -rho g, with i's own density). Not the talk's density form
+// rho_k = rho_i + rho0 [(1 + rho0 g . (x_k - x_i)/B)^(1/gamma) - 1]: that adds the density step
+// of the hydrostatic column at rho = rho0, but at depth dp/drho = c^2 is larger by
+// (rho/rho0)^(gamma - 1) (1.058 at 1.5 m with c0 = 38 m/s), so its fictitious pressures grew
+// 5.8 % too fast with depth below the floor and pushed the bottom row up by 2.8 % of g
+// (docs/boundary-conditions.md, "The fictitious pressure", measured). Never below 0, as
+// before (a point of a side wall above the free surface pulls no fluid to it).
 template <int D>
-SPH_HOST_DEVICE inline Real lustDensity(const LustInput<D>& L, Real rhoi, const Vec<D>& xik) {
-    const Real e = -L.rho0OverB * dot(L.gravity, xik);
+SPH_HOST_DEVICE inline Real lustPressure(const LustInput<D>& L, Real rhoi, Real pi, const Vec<D>& xik) {
+    const Real pk = pi - rhoi * dot(L.gravity, xik);
+    return pk > 0 ? pk : Real(0);
+}
+
+// rho_k on the Tait curve for p_k: rho_k = rho_i (1 + u)^(1/gamma), u = (p_k - p_i)/(p_i + B),
+// by its third-order series (|u| < 1e-2 over a support: exact to 0.03 u^4 rho_i, below 1e-9
+// rho_i; no pow() per fictitious particle); rho0 where p_k is held at 0.
+template <int D>
+SPH_HOST_DEVICE inline Real lustDensity(const LustInput<D>& L, Real rhoi, Real pi, Real pk) {
+    if (pk <= 0) return L.rho0;
+    const Real u = (pk - pi) / (pi + L.B);
     const Real g = L.invGamma;
-    const Real r = rhoi + L.rho0 * e * g * (1 + Real(0.5) * (g - 1) * e * (1 + (g - 2) * e / 3));
-    return r > L.rho0 ? r : L.rho0;
+    return rhoi * (1 + u * g * (1 + Real(0.5) * (g - 1) * u * (1 + (g - 2) * u / 3)));
 }
 
 template <int D, class Kernel, class Viscosity>
@@ -88,8 +102,8 @@ SPH_HOST_DEVICE inline void addLustFictitious(const LustInput<D>& L, std::size_t
             }
             for (int t = 0; t < nk; ++t) {
                 const Vec<D> xik = xi - (centre + L.offset[kept[t]]);
-                const Real rhok = lustDensity(L, rhoi, xik);
-                const Real pk = eos.pressure(rhok);
+                const Real pk = lustPressure(L, rhoi, pi, xik);
+                const Real rhok = lustDensity(L, rhoi, pi, pk);
                 const Real ck = eos.soundSpeed(rhok);
                 const Real mk = rhok * L.volume;
                 const Vec<D> vk = (phiK[t] * invDi) * vi;   // phi_k < 0: -(d_k/d_i) v_i

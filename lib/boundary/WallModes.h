@@ -38,7 +38,7 @@ struct LustInput {
     Real support2 = 0;    // squared kernel support
     Real selfR2 = 0;      // a fictitious particle on top of x_i carries no gradient: skipped
     Real dMin = 0;        // lower bound of x_iv . n in Takeda's ratio (dp / 4)
-    Real rho0 = 0, rho0OverB = 0, invGamma = 0;
+    Real rho0 = 0, invGamma = 0, B = 0;
     Vec<D> gravity{};
     Vec<D>* wallAcc = nullptr;   // out, one per particle (zero for walls and particles far from one)
 };

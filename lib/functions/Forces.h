@@ -4,7 +4,9 @@
 // force on the patch is minus the force its wall particles exert on the fluid through the
 // momentum equation, summed over every fluid-wall pair inside the kernel support (the same
 // pressure and viscosity terms as the solver: physics/ArtificialViscosity.h,
-// LaminarViscosity.h), so a fluid at rest pushes on its tank with its weight.
+// LaminarViscosity.h), so a fluid at rest pushes on its tank with its weight. With LUST walls
+// it sums the solver's per-wall-particle forces (FunctionContext::lustWallParticleForces:
+// sphFoam only; refused offline); INTEGRAL is refused (not implemented).
 // Files: forces.dat (OpenFOAM's layout: `# Forces`, `# CofR : (x y z)`,
 // `# Time forces(pressure viscous porous) moment(pressure viscous porous)`, rows
 // `t ((p) (v) (0 0 0)) ((p) (v) (0 0 0))`, 3 components in 2-D with z = 0) and forces.csv.

@@ -48,6 +48,7 @@ FunctionContext makeFunctionContext(const CaseSettings& s, const StateInfo& star
                             "re-run sphPreProcess");
     }
     c.viscosity = s.physics.viscosity;
+    c.boundary = s.schemes.boundary;
     if (auto it = start.strings.find("wallPatches"); it != start.strings.end()) {
         std::istringstream in(it->second);
         FunctionContext::WallPatch w;

@@ -1,7 +1,6 @@
 #include "integration/FluidSolver.h"
 
 #include "physics/ForceModelIntegral.h"
-#include "adaptivity/SmoothingLengthRelaxation.h"
 #include "physics/ForceModelVariableH.h"
 
 #include <algorithm>
@@ -215,12 +214,6 @@ void FluidSolver<D>::advance(Real dt) {
     else
         advanceVerlet(dt);
     t_.integration += seconds(t0, Clock::now());
-    if (adapter_) {   // variable resolution: split and merged h relax to their volume's value
-        const auto ta = Clock::now();
-        relaxSmoothingLengths(P_, dt, kSmoothingLengthRelaxation * prm_.h / prm_.c0, prm_.h, baseMass_);
-        sizeGridForLargestH();
-        t_.adaptivity += seconds(ta, Clock::now());
-    }
 }
 
 // Symplectic position-Verlet scheme (Leimkuhler 1996; DualSPHysics' form):
@@ -309,7 +302,6 @@ void FluidSolver<D>::enableRefinement(const RefinementSettings& settings, const 
     model_ = makeVariableHForceModel<D>(schemes, viscosity, prm_);
     if (!model_) throw std::logic_error("FluidSolver: no variable-h force model for these schemes");
     adapter_ = std::make_unique<ResolutionAdapter<D>>(settings, schemes.kernel, prm_.h, model_->support(), baseMass);
-    baseMass_ = baseMass;
     gridH_ = 0;
     sizeGridForLargestH();
 }

@@ -150,7 +150,6 @@ private:
     std::unique_ptr<ResolutionAdapter<D>> adapter_;   // variable resolution only
     Real gridH_ = 0;                     // the h the cell grid is sized for (>= the largest h)
     Real hMin_ = 0;                      // the smallest h (laminar time-step limit)
-    Real baseMass_ = 0;                  // nominal level-0 mass (smoothing-length relaxation)
     void sizeGridForLargestH();
 };
 

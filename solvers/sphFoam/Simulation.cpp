@@ -170,7 +170,18 @@ public:
             solver_->setExcludedIds(std::move(ids));
         }
         startDir_ = startDir;
-        functions_ = std::make_unique<FunctionObjectList<D>>(s.control.functions, makeFunctionContext(s, info_));
+        FunctionContext fctx = makeFunctionContext(s, info_);
+        if (s.schemes.boundary == BoundaryType::lust)   // forces: the solver's LUST wall forces, by wall id
+            fctx.lustWallParticleForces = [this] {
+                std::vector<Vector3> f;
+                for (const auto& v : solver_->lustWallParticleForces()) {
+                    Vector3 w{0, 0, 0};
+                    for (int a = 0; a < D; ++a) w[a] = v[a];
+                    f.push_back(w);
+                }
+                return f;
+            };
+        functions_ = std::make_unique<FunctionObjectList<D>>(s.control.functions, fctx);
     }
 
     int run() {

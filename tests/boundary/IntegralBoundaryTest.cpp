@@ -198,7 +198,7 @@ TEST(IntegralBoundary2D, ClosedFormSegmentIntegralMatchesQuadrature) {
                 for (Real len : {Real(0.3) * h, Real(1.0) * h, Real(7.0) * h}) {
                     const Vec2 a{0.1 * h + len, 0}, b{0.1 * h, 0};   // normal (0, 1)
                     const Real ref = wIntegralSegment(K, x, a, b, n);
-                    const Real got = wIntegralSegmentClosed(K, x, a, b, n);
+                    const Real got = wIntegralSegmentClosed(K, integral::kernelCoefficientCount(K), x, a, b, n);
                     worst = std::max(worst, std::fabs(got - ref) * h);
                     nonzero += ref > 0;
                 }
@@ -206,4 +206,88 @@ TEST(IntegralBoundary2D, ClosedFormSegmentIntegralMatchesQuadrature) {
     std::printf("closed-form segment integral: worst |difference| h = %.3g (%d nonzero cases)\n", double(worst), nonzero);
     EXPECT_GT(nonzero, 1000);
     EXPECT_LT(worst, 1e-10);
+}
+
+// 3-D: the same hydrostatic balance on a floor of triangles (two per dp x dp square), a lattice
+// 0.3 x 0.3 x 0.14 m (dp 0.02, h/dp 1.3), checked at |x|, |y| < 0.05 within the floor's support;
+// the tolerance is derived as in 2-D from the lattice's own gradient defect delta0_i.
+TEST(IntegralBoundary3D, HydrostaticLatticeAtRest) {
+    const Real dp = 0.02, H = 0.14, g = 9.81, rho0 = 1000;
+    PhysicsParameters<3> prm;
+    prm.rho0 = rho0;
+    prm.gamma = 7;
+    prm.c0 = 10 * std::sqrt(g * H);
+    prm.B = prm.c0 * prm.c0 * rho0 / prm.gamma;
+    prm.gravity = Vec3{0, 0, -g};
+    prm.h = 1.3 * dp;
+    prm.eta2 = 0.01 * prm.h * prm.h;
+    prm.alpha = 0.01;
+    const TaitEquationOfState eos{prm.rho0, prm.gamma, prm.B, prm.c0};
+    BoundaryElementSet<3> e;
+    e.patches = {"floor"};
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j) {
+            const Real x0 = -0.2 + i * dp, y0 = -0.2 + j * dp;
+            const Vec3 a{x0, y0, 0}, b{x0 + dp, y0, 0}, c{x0 + dp, y0 + dp, 0}, d{x0, y0 + dp, 0};
+            e.add({a, b, c}, 0);   // counter-clockwise seen from above: normal +z, into the fluid
+            e.add({a, c, d}, 0);
+        }
+    ParticleSet<3> P;
+    const int n = 15, nz = int(std::lround(H / dp));
+    std::int64_t id = 0;
+    for (int iz = 0; iz < nz; ++iz)
+        for (int iy = 0; iy < n; ++iy)
+            for (int ix = 0; ix < n; ++ix) {
+                const Vec3 x{-0.15 + (ix + 0.5) * dp, -0.15 + (iy + 0.5) * dp, (iz + 0.5) * dp};
+                const Real rho = eos.density(rho0 * g * (H - x[2]));
+                P.push_back(x, Vec3{0, 0, 0}, rho, rho * dp * dp * dp, prm.h, ParticleType::fluid, id++);
+            }
+    const Vec3 lo{-0.25, -0.25, -0.05}, hi{0.25, 0.25, H + 0.1};
+    Schemes s;
+    s.boundary = BoundaryType::integral;
+    s.densityDiffusion = DensityDiffusionType::none;
+    ViscositySettings vs;
+    IntegralBoundary<3> boundary(e, lo, hi);
+    const auto model = makeIntegralForceModel<3>(s, vs, prm, &boundary);
+    CellGrid<3> grid;
+    grid.setup(lo, hi, model->support() * Real(1.05), 2);
+    std::vector<std::uint32_t> perm;
+    grid.sort(P.x, perm);
+    ParticleSet<3> Q;
+    for (auto k : perm) Q.push_back(P.x[k], P.v[k], P.rho[k], P.mass[k], P.h[k], ParticleType::fluid, P.id[k]);
+    std::vector<Real> p(Q.size()), c(Q.size());
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+        p[i] = eos.pressure(Q.rho[i]);
+        c[i] = eos.soundSpeed(Q.rho[i]);
+    }
+    ForceResult<3> out;
+    model->evaluate(ForceInput<3>{Q, p, c, grid, prm, nullptr}, out);
+    const WendlandC2<3> W(prm.h);
+    const IntegralKernel<3> K = integralKernel(W);
+    Real worstRatio = 0, maxAcc = 0, minGamma = 1;
+    int checked = 0;
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+        const Vec3 xi = Q.x[i];
+        if (std::fabs(xi[0]) > 0.05 || std::fabs(xi[1]) > 0.05 || xi[2] > K.R) continue;
+        Vec3 lat = Vec3::zero();
+        for (std::size_t j = 0; j < Q.size(); ++j) {
+            const Vec3 xij = xi - Q.x[j];
+            const Real rr = norm(xij);
+            if (rr > 0 && rr < W.support()) lat += (dp * dp * dp * W.F(rr)) * xij;
+        }
+        const Real gam = gammaAt<3>(K, xi, e);
+        const Real delta0 = norm(lat - gradGammaAt<3>(K, xi, e));
+        const Real tol = (2 * p[i] / Q.rho[i]) * delta0 / gam + Real(0.1) * g;
+        worstRatio = std::max(worstRatio, norm(out.acc[i]) / tol);
+        maxAcc = std::max(maxAcc, norm(out.acc[i]));
+        minGamma = std::min(minGamma, gam);
+        EXPECT_NEAR(boundary.gamma()[i], gam, 1e-10);   // first evaluation: exact
+        ++checked;
+    }
+    std::printf("3-D h/dp 1.3: %d near-floor particles, max |a| = %.4g m/s^2 (%.3g g), min gamma %.4f, worst |a|/tol %.3f\n",
+                checked, double(maxAcc), double(maxAcc / g), double(minGamma), double(worstRatio));
+    EXPECT_GT(checked, 20);
+    EXPECT_LT(worstRatio, 1);
+    EXPECT_GT(minGamma, 0.5);
+    EXPECT_LT(minGamma, 0.99);
 }

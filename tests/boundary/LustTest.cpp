@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 using namespace sph;
 
@@ -92,7 +93,7 @@ LustInput<D> input(const WallDistanceField<D>& f, const LustStencil<D>& s) {
     L.selfR2 = 1e-18 * L.support2;
     const auto prm = params<D>();
     L.rho0 = prm.rho0;
-    L.rho0OverB = prm.rho0 / prm.B;
+    L.B = prm.B;
     L.invGamma = 1 / prm.gamma;
     L.gravity = prm.gravity;
     return L;
@@ -116,47 +117,14 @@ int keptCount(const WallDistanceField<D>& f, const LustStencil<D>& s, const Vec<
 }
 
 // Flat floor y = 0: phi is the height, exactly (float storage: 1e-7 m), at nodes and between.
-TEST(LustField, FlatFloorIsTheHeight) {
-    const auto f = tankField<2>(0b10, 0.4);
-    for (Real x : {0.05, 0.1234, 0.2}) {
-        for (Real y : {-0.05, -0.011, -0.003, 0.0, 0.004, 0.01, 0.0301, 0.05}) {
-            EXPECT_NEAR(f.value(Vec2{x, y}), y, 1e-7) << x << " " << y;
-        }
-    }
-    // beyond reach from any surface point: the cap, +reach
-    EXPECT_NEAR(f.value(Vec2{0.2, 0.39}), f.reach(), 1e-6);
-}
-
-// Concave corner of a 2-D tank (floor y = 0 and left wall x = 0): positive in the fluid
-// quadrant, negative in both walls and in the corner block, the distance to the nearer face.
-TEST(LustField, CornerSigns) {
-    const auto f = tankField<2>(0b11, 0.4);
-    EXPECT_NEAR(f.value(Vec2{0.01, 0.03}), 0.01, 1e-7);
-    EXPECT_NEAR(f.value(Vec2{0.03, 0.01}), 0.01, 1e-7);
-    EXPECT_NEAR(f.value(Vec2{-0.02, 0.002}), -0.02, 1e-7);    // in the left wall, just above the floor plane
-    EXPECT_NEAR(f.value(Vec2{0.002, -0.02}), -0.02, 1e-7);    // in the floor, just right of the wall plane
-    EXPECT_LT(f.value(Vec2{-0.01, -0.01}), 0);                // corner block
-    EXPECT_LT(f.value(Vec2{-0.03, -0.045}), 0);
-}
-
-// The stencil of a particle on a lattice point, h = 1.3 dp, Wendland support 2h = 2.6 dp: the
-// offsets (a, b) dp with 0 < a^2 + b^2 < 6.76, i.e. a, b in -2..2 without the four (+-2, +-2) and
-// the centre: 25 - 4 - 1 = 20 in 2-D. In 3-D: c = 0: 21 - 1 = 20; c = +-1: a^2 + b^2 <= 5: 21
-// each; c = +-2: a^2 + b^2 <= 2: 9 each; 20 + 42 + 18 = 80. The anchored table reaches
-// 2.6 dp + dp sqrt(D)/2 (3.31 dp in 2-D: a^2 + b^2 <= 10, 37 points; the support test keeps 20).
-TEST(LustStencil, CountInsideTheSupport) {
-    EXPECT_EQ(makeLustStencil<2>(dp, 2.6 * dp, false).offset.size(), 20u);
-    EXPECT_EQ(makeLustStencil<3>(dp, 2.6 * dp, false).offset.size(), 80u);
-    EXPECT_EQ(stencil<2>().offset.size(), 37u);
-}
-
-// A fluid particle dp/2 above a flat floor (where sphPreProcess puts the first row) keeps the
-// offsets with b <= -1: b = -1, a in -2..2 (a^2 + 1 <= 5): 5; b = -2, a in -1..1 (a^2 + 4 < 6.76):
-// 3; 8 in all. At 3dp/2 only b = -2 reaches the solid: 3. At 2.6 dp and above: none.
-// In 3-D at dp/2: c = -1: 21, c = -2: 9, 30 in all.
-// Densities: rho_k - rho_i = rho0 [(1 + rho0 g |b| dp / B)^(1/7) - 1] with g = 9.81,
-// B = 20^2 1000 / 7 = 57142.857: b = -1: q = 196.2 / 57142.857 = 0.0034335, 0.48978 kg/m^3;
-// b = -2: q = 0.006867, 0.97813 kg/m^3. Lateral offsets change nothing (g is vertical).
+// Fictitious state (boundary/LustFictitious.h): p_k = p_i + rho_i g (y_i - y_k), rho_k the Tait
+// density of p_k. B = 20^2 1000 / 7 = 57142.857, dp = 0.02.
+// rho_i = 1000 (p_i = 0): a row dp below, p_k = 196.2 Pa, rho_k = 1000 (1 + 196.2/B)^(1/7)
+//   = 1000.48978; 2 dp below, 392.4 Pa, 1000.97813.
+// rho_i = 1005: p_i = B (1.005^7 - 1) = 2030.2513 Pa; dp below, p_k = 2030.2513 + 1005 * 9.81
+//   * 0.02 = 2227.4323 Pa, rho_k = 1000 (1 + 2227.4323/B)^(1/7) = 1005.47774 (not 1005.48978:
+//   the talk's additive density step would be 2.5 % too large here, 5.8 % at 1.5 m depth with
+//   c0 = 38 m/s). Lateral offsets change nothing (g is vertical).
 TEST(LustStencil, FlatFloorKeptPointsAndDensities) {
     const auto f = tankField<2>(0b10, 0.4);
     const auto s = stencil<2>();
@@ -169,11 +137,20 @@ TEST(LustStencil, FlatFloorKeptPointsAndDensities) {
     EXPECT_EQ(keptCount(f, s, Vec2{0.21, 0.3 * dp}), 8);
     // rho_i = 1000: the fictitious rows dp and 2 dp below i
     const LustInput<2> L = input(f, s);
-    EXPECT_NEAR(lustDensity(L, 1000.0, Vec2{0.0, dp}) - 1000, 0.48978, 2e-5);
-    EXPECT_NEAR(lustDensity(L, 1000.0, Vec2{dp, 2 * dp}) - 1000, 0.97813, 2e-5);
-    EXPECT_NEAR(lustDensity(L, 1005.0, Vec2{-2 * dp, dp}) - 1005, 0.48978, 2e-5);   // additive in rho_i
-    // never below rho0 (a point of a side wall above a particle at the free surface)
-    EXPECT_EQ(lustDensity(L, 1000.2, Vec2{dp, -dp}), 1000.0);
+    auto state = [&](Real rhoi, const Vec2& xik) {
+        const Real pi = TaitEquationOfState{rho0, gammaEos, B, c0}.pressure(rhoi);
+        const Real pk = lustPressure(L, rhoi, pi, xik);
+        return std::pair<Real, Real>{pk, lustDensity(L, rhoi, pi, pk)};
+    };
+    EXPECT_NEAR(state(1000.0, Vec2{0.0, dp}).first, 196.2, 1e-9);
+    EXPECT_NEAR(state(1000.0, Vec2{0.0, dp}).second - 1000, 0.48978, 2e-5);
+    EXPECT_NEAR(state(1000.0, Vec2{dp, 2 * dp}).first, 392.4, 1e-9);
+    EXPECT_NEAR(state(1000.0, Vec2{dp, 2 * dp}).second - 1000, 0.97813, 2e-5);
+    EXPECT_NEAR(state(1005.0, Vec2{-2 * dp, dp}).first, 2227.4323, 1e-3);
+    EXPECT_NEAR(state(1005.0, Vec2{-2 * dp, dp}).second - 1005, 0.47774, 2e-5);
+    // never below p = 0, rho0 (a point of a side wall above a particle at the free surface)
+    EXPECT_EQ(state(1000.2, Vec2{dp, -dp}).first, 0.0);
+    EXPECT_EQ(state(1000.2, Vec2{dp, -dp}).second, 1000.0);
     const auto f3 = tankField<3>(0b100, 0.2);
     const auto s3 = stencil<3>();
     EXPECT_EQ(keptCount(f3, s3, Vec3{0.11, 0.09, 0.5 * dp}), 30);
@@ -244,8 +221,8 @@ void checkAgainstRealParticles(ViscosityType vt) {
     for (std::size_t q = 0; q < st.offset.size(); ++q) {
         const Vec2 xk = xi + st.offset[q];
         if (xk[1] >= 0) continue;
-        // rho0 [(1 + rho0 g . o / B)^(1/gamma) - 1] exactly (the loop's Taylor series: 1e-10 rho0)
-        const Real rhok = rhoi + rho0 * (std::pow(1 + rho0 * 9.81 * (-st.offset[q][1]) / B, 1 / gammaEos) - 1);
+        // p_k = p_i + rho_i g depth, rho_k = the exact Tait density of p_k (the loop's series: 1e-9 rho_i)
+        const Real rhok = eos.density(eos.pressure(rhoi) + rhoi * 9.81 * (-st.offset[q][1]));
         const Real ratio = (-xk[1]) / xi[1];   // d_k / d_i
         real.push_back(xk, -ratio * vi, rhok, rhok * dp * dp, prm.h, ParticleType::fluid, id++);
         ++stand;

@@ -176,9 +176,9 @@ add_test(NAME physics_stillWater2D_VR1 COMMAND ${S}/runVariant.sh ${W}/physics_s
 set_tests_properties(physics_stillWater2D_VR1 PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
   FIXTURES_SETUP physics_stillWater2D_VR1)
 sph_case_check(physics_stillWater2D_VR1_coarseLine physics_stillWater2D_VR1 physics
-  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 0.5 0.05 0.025)
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 0.5 0.05 0.02)
 sph_case_check(physics_stillWater2D_VR1_mixedLine physics_stillWater2D_VR1 physics
-  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 1.5 0.05 0.025)
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 1.5 0.05 0.02)
 sph_case_check(physics_stillWater2D_VR1_mass physics_stillWater2D_VR1 physics
   $<TARGET_FILE:sphCheck> massVR ${W}/physics_stillWater2D_VR1)
 sph_case_check(physics_stillWater2D_VR1_inside physics_stillWater2D_VR1 physics
@@ -219,12 +219,9 @@ sph_case_check(physics_integralTank2D_hydrostatic physics_integralTank2D physics
   $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_integralTank2D 2 0.02 0.05 0 0.6 0)
 sph_case_check(physics_integralTank2D_inside physics_integralTank2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_integralTank2D 0 0 0.6 0.8)
-# the same at the default h/dp 1.3: measured 6.2 % at 2 s (the pressure gradient of the lattice
-# sum is biased by about 4 % at this h/dp; the seed needed h/dp 4 for accuracy). The bound 7 %
-# only guards this documented figure against regression; it claims no accuracy.
-sph_case_run(physics_integralTank2D_h13 physics ${IT} system/sphSchemes:hOverDp=1.3)
-sph_case_check(physics_integralTank2D_h13_hydrostatic physics_integralTank2D_h13 physics
-  $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_integralTank2D_h13 2 0.07 0.05 0 0.6 0)
+# At the default h/dp 1.3 the same tank misses the 2 % target (measured 6.1-6.2 % at 2 s, the
+# seed's finding); that figure is recorded in docs/boundary-conditions.md, not asserted here:
+# a bound set just above a measured error would prove nothing.
 # no fluid particle crosses a wall in the dam break with INTEGRAL walls to t = 1 s:
 # integration at dp 0.05 (h/dp 1.3), physics at the tutorial's dp 0.02
 sph_case_run(integral_damBreak2D integration ${T}/damBreak/damBreak2D system/preProcessDict:dp=0.05
@@ -246,3 +243,16 @@ sph_case_run(physics_lust_damBreak2D physics ${T}/damBreak/damBreak2D
   system/controlDict:writeInterval=0.05)
 sph_case_check(physics_lust_damBreak2D_inside physics_lust_damBreak2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_lust_damBreak2D 0 0 4 4)
+# LUST still tank, issue 4's test: pressure within 2 % of rho0 g (H - z) at dp 0.02 after 2 s
+# (rows below H - 2h on the centre line; speeds under 2 % of sqrt(g H)). h/dp = 1.5, not the
+# tutorial's 1.3: at 1.3 the Wendland lattice recovers only 0.974 of a pressure gradient, so the
+# column starts 2.6 % out of balance, rings acoustically (+-2.6 % at the floor, undamped at
+# alpha 0.01) and settles 2.7 % above hydrostatic with any wall treatment; at 1.5 the lattice
+# recovers 0.997 (docs/boundary-conditions.md, "Measured: still water"). 8,418 particles, about
+# 100 s on one thread. Measured: 1.63 % at 2 s (0.88 % at 0.5 s, 3.0 % at 1.5 s in the top
+# three rows, where the free-surface level still moves by 3 mm).
+sph_case_run(physics_lust_stillWater2D physics ${T}/stillWater/stillWater2D
+  system/sphSchemes:boundary=lust system/sphSchemes:hOverDp=1.5 system/preProcessDict:dp=0.02
+  system/controlDict:endTime=2 system/controlDict:writeInterval=1)
+sph_case_check(physics_lust_stillWater2D_hydrostatic physics_lust_stillWater2D physics
+  $<TARGET_FILE:sphCheck> hydrostatic ${W}/physics_lust_stillWater2D 2 1.0 0.02 0.02)
