@@ -20,6 +20,14 @@
 // step, so the kernel changes smoothly. Particles never split or merged (level 0 and h = h0)
 // are left exactly as they are. Coalesced particles (h from zero density error at their
 // centre, ParticleCoalescing.h) relax to the h_T of their mass in the same way.
+//
+// Status: NOT called by the solver in this version. Switched on in FluidSolver::advance it cut
+// the cost of a refined particle-step from 3.1x to 2.1x (VR1) and from 10.7x to 4.6x (VR2) of
+// the uniform run, but the still-water VR1 case went unstable: at 1 s the largest speed was
+// 31 % of sqrt(g H) and the pressure 30-50 % off hydrostatic (docs/variable-resolution.md,
+// "Smoothing length after splitting"). The relaxed h jumps by a factor 2 between a coarse
+// particle and its refined neighbours at the region edge; a spatially graded h (a limit on
+// h_i / h_j between neighbours) is needed before this can be used.
 
 #include "core/ParticleSet.h"
 

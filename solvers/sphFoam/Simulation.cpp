@@ -173,7 +173,8 @@ public:
         FunctionContext fctx = makeFunctionContext(s, info_);
         if (s.schemes.boundary == BoundaryType::lust)   // forces: the solver's LUST wall forces, by wall id
             fctx.lustWallParticleForces = [this] {
-                std::vector<Vector3> f;
+                std::vector<Vector3> f;   // empty before the first force evaluation: forces writes nan
+                if (!solver_->lust() || solver_->lust()->wallAcceleration().empty()) return f;
                 for (const auto& v : solver_->lustWallParticleForces()) {
                     Vector3 w{0, 0, 0};
                     for (int a = 0; a < D; ++a) w[a] = v[a];

@@ -9,9 +9,9 @@
 # Runtime variant (for boundary lust, whose wall forces only sphFoam has): copies SOURCE_CASE,
 # adds the same three forces functions to its controlDict `functions` (sampled every 0.01 s),
 # and runs it with runCase.sh WORK (edits as there).
-# tankForces.sh --runtime CASE TIME
+# tankForces.sh --runtime CASE TIME [tank] [floor] [left]
 # Checks the last rows (at the run's end time TIME) of those runtime files with the same
-# tolerances.
+# tolerances (the named checks; all three by default).
 # tankForces.sh --offlineRefused CASE TIME
 # sphPostProcess refuses forces offline for a LUST case (an input error with the reason,
 # nothing written under postProcessing/).
@@ -31,15 +31,21 @@ if [ "$1" = --run ]; then
     exit 0
 fi
 if [ "$1" = --runtime ]; then
-    c=$2; t=$3
+    c=$2; t=$3; shift 3
+    checks=${*:-tank floor left}
     status=0
     for f in tankForces floorForces leftForces; do
         csv="$c/postProcessing/$f/0/forces.csv"
         echo "$f: last row at t = $(tail -1 "$csv" | cut -d, -f1)"
     done
-    "$SPH_CHECK" tankForce "$c" "$t" "$c/postProcessing/tankForces/0/forces.csv" 0.02 || status=1
-    "$SPH_CHECK" tankForce "$c" "$t" "$c/postProcessing/floorForces/0/forces.csv" 0.02 || status=1
-    "$SPH_CHECK" sideThrust "$c" "$t" "$c/postProcessing/leftForces/0/forces.csv" 0.03 || status=1
+    for k in $checks; do
+        case $k in
+            tank)  "$SPH_CHECK" tankForce "$c" "$t" "$c/postProcessing/tankForces/0/forces.csv" 0.02 || status=1 ;;
+            floor) "$SPH_CHECK" tankForce "$c" "$t" "$c/postProcessing/floorForces/0/forces.csv" 0.02 || status=1 ;;
+            left)  "$SPH_CHECK" sideThrust "$c" "$t" "$c/postProcessing/leftForces/0/forces.csv" 0.03 || status=1 ;;
+            *) echo "unknown check '$k' (tank, floor, left)"; exit 2 ;;
+        esac
+    done
     exit $status
 fi
 if [ "$1" = --offlineRefused ]; then
