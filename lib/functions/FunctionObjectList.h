@@ -21,7 +21,7 @@ namespace sph {
 
 struct FunctionListOptions {
     // false (sphFoam): honour sampleInterval, continue an earlier run's sampling, and skip
-    // (with a warning) types this library does not implement (forces).
+    // (with a warning) types this library does not implement.
     // true (sphPostProcess): sample at every call, start afresh, unknown types are errors.
     bool offline = false;
     std::ostream* log = nullptr;        // where the list announces itself; nullptr: std::cout

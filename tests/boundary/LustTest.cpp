@@ -117,6 +117,44 @@ int keptCount(const WallDistanceField<D>& f, const LustStencil<D>& s, const Vec<
 }
 
 // Flat floor y = 0: phi is the height, exactly (float storage: 1e-7 m), at nodes and between.
+TEST(LustField, FlatFloorIsTheHeight) {
+    const auto f = tankField<2>(0b10, 0.4);
+    for (Real x : {0.05, 0.1234, 0.2}) {
+        for (Real y : {-0.05, -0.011, -0.003, 0.0, 0.004, 0.01, 0.0301, 0.05}) {
+            EXPECT_NEAR(f.value(Vec2{x, y}), y, 1e-7) << x << " " << y;
+        }
+    }
+    // beyond reach from any surface point: the cap, +reach
+    EXPECT_NEAR(f.value(Vec2{0.2, 0.39}), f.reach(), 1e-6);
+}
+
+// Concave corner of a 2-D tank (floor y = 0 and left wall x = 0): positive in the fluid
+// quadrant, negative in both walls and in the corner block, the distance to the nearer face.
+TEST(LustField, CornerSigns) {
+    const auto f = tankField<2>(0b11, 0.4);
+    EXPECT_NEAR(f.value(Vec2{0.01, 0.03}), 0.01, 1e-7);
+    EXPECT_NEAR(f.value(Vec2{0.03, 0.01}), 0.01, 1e-7);
+    EXPECT_NEAR(f.value(Vec2{-0.02, 0.002}), -0.02, 1e-7);    // in the left wall, just above the floor plane
+    EXPECT_NEAR(f.value(Vec2{0.002, -0.02}), -0.02, 1e-7);    // in the floor, just right of the wall plane
+    EXPECT_LT(f.value(Vec2{-0.01, -0.01}), 0);                // corner block
+    EXPECT_LT(f.value(Vec2{-0.03, -0.045}), 0);
+}
+
+// The stencil of a particle on a lattice point, h = 1.3 dp, Wendland support 2h = 2.6 dp: the
+// offsets (a, b) dp with 0 < a^2 + b^2 < 6.76, i.e. a, b in -2..2 without the four (+-2, +-2) and
+// the centre: 25 - 4 - 1 = 20 in 2-D. In 3-D: c = 0: 21 - 1 = 20; c = +-1: a^2 + b^2 <= 5: 21
+// each; c = +-2: a^2 + b^2 <= 2: 9 each; 20 + 42 + 18 = 80. The anchored table reaches
+// 2.6 dp + dp sqrt(D)/2 (3.31 dp in 2-D: a^2 + b^2 <= 10, 37 points; the support test keeps 20).
+TEST(LustStencil, CountInsideTheSupport) {
+    EXPECT_EQ(makeLustStencil<2>(dp, 2.6 * dp, false).offset.size(), 20u);
+    EXPECT_EQ(makeLustStencil<3>(dp, 2.6 * dp, false).offset.size(), 80u);
+    EXPECT_EQ(stencil<2>().offset.size(), 37u);
+}
+
+// A fluid particle dp/2 above a flat floor (where sphPreProcess puts the first row) keeps the
+// offsets with b <= -1: b = -1, a in -2..2 (a^2 + 1 <= 5): 5; b = -2, a in -1..1 (a^2 + 4 < 6.76):
+// 3; 8 in all. At 3dp/2 only b = -2 reaches the solid: 3. At 2.6 dp and above: none.
+// In 3-D at dp/2: c = -1: 21, c = -2: 9, 30 in all.
 // Fictitious state (boundary/LustFictitious.h): p_k = p_i + rho_i g (y_i - y_k), rho_k the Tait
 // density of p_k. B = 20^2 1000 / 7 = 57142.857, dp = 0.02.
 // rho_i = 1000 (p_i = 0): a row dp below, p_k = 196.2 Pa, rho_k = 1000 (1 + 196.2/B)^(1/7)

@@ -270,7 +270,7 @@ sph_case_check(physics_lust_stillWater2D_hydrostatic physics_lust_stillWater2D p
 # weight within 2 % and its left wall takes rho0 g d^2/2 within 3 % (the issue's limits). The
 # floor alone (limit 2 %) is NOT checked: it measures 2.9 % short of the weight at 5 s, the side
 # walls carrying about 1.1 % each as a vertical force (docs/postprocessing.md). About 5 min on
-# one thread. Offline, sphPostProcess must refuse forces for LUST with an input error.
+# one thread (280 s measured). Offline, sphPostProcess must refuse forces for LUST with an input error.
 add_test(NAME physics_lust_tankForces2D COMMAND ${S}/tankForces.sh --run ${W}/physics_lust_tankForces2D
   ${T}/stillWater/stillWater2D system/sphSchemes:boundary=lust system/controlDict:writeInterval=1)
 set_tests_properties(physics_lust_tankForces2D PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
