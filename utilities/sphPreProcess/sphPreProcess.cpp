@@ -16,6 +16,7 @@
 // ---- BEGIN boundary elements and bodies: includes (BE helper) ----
 #include "bodies/BodyMassProperties.h"
 #include "geometry/BoundaryElements.h"
+#include "geometry/HiddenBoundaryElements.h"
 #include "geometry/CaseSurfaces.h"
 #include "io/BodiesFile.h"
 #include "io/BoundaryElementsFile.h"
@@ -227,6 +228,9 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
                     if (l.name == w.name) geometry::appendPolylineElements(l, dpBE, elements);
             }
         }
+        // Parts of a wall inside another wall (a floor under an obstacle) are not wetted.
+        const std::size_t hiddenElements =
+            geometry::removeHiddenElements<D>(elements, *cs.preProcess, surfaces, dpBE);
         std::vector<NamedBody> bodies;
         for (const BodySpec& b : cs.preProcess->bodies) {
             std::vector<BodyMassProperties> parts;
@@ -259,7 +263,9 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
             os << "    " << std::left << std::setw(16) << elements.patches[p] << std::right << std::setw(10)
                << count[p] << (D == 2 ? " segments, length " : " triangles, area ") << area[p] << "\n";
         os << "    total            " << elements.size() << " elements of at most dp = " << dpBE << " -> "
-           << elementsFile.string() << " (+ .vtp)\n\n";
+           << elementsFile.string() << " (+ .vtp)\n";
+        os << "    hidden           " << hiddenElements
+           << " elements inside another wall removed (by their centre)\n\n";
         if (!bodies.empty()) {
             os << "Bodies (mass properties" << (D == 2 ? " per unit depth" : "") << ", of the tessellated surface)\n";
             for (std::size_t ib = 0; ib < bodies.size(); ++ib) {
