@@ -10,19 +10,18 @@
 #include "io/StateFile.h"
 
 #include "core/InputError.h"
-#include "io/TimeFolders.h"
-
-#include <hdf5.h>
+#include "io/Hdf5File.h"
 
 #include <algorithm>
 #include <cstring>
 #include <set>
-#include <system_error>
 #include <utility>
 
 namespace fs = std::filesystem;
 
 namespace sph {
+
+using namespace hdf5;
 
 namespace {
 
@@ -34,131 +33,16 @@ const std::set<std::string>& reservedAttributes() {
     return names;
 }
 
-void silenceHdf5() {
-    static const bool done = [] {
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-        return true;
-    }();
-    (void)done;
-}
-
-// The innermost message on HDF5's error stack (the most specific one), or "".
-std::string hdf5Reason() {
-    std::string reason;
-    H5Ewalk2(
-        H5E_DEFAULT, H5E_WALK_UPWARD,
-        [](unsigned n, const H5E_error2_t* err, void* data) -> herr_t {
-            auto* r = static_cast<std::string*>(data);
-            if (n == 0 && err && err->desc && *err->desc) *r = err->desc;
-            return 0;
-        },
-        &reason);
-    H5Eclear2(H5E_DEFAULT);
-    return reason;
-}
-
-// One HDF5 identifier, closed with its own close function.
-class Handle {
-public:
-    using Closer = herr_t (*)(hid_t);
-    Handle() = default;
-    Handle(hid_t id, Closer close) : id_(id), close_(close) {}
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), close_(o.close_) {}
-    Handle& operator=(Handle&& o) noexcept {
-        if (this != &o) {
-            reset();
-            id_ = std::exchange(o.id_, H5I_INVALID_HID);
-            close_ = o.close_;
-        }
-        return *this;
-    }
-    ~Handle() { reset(); }
-    void reset() {
-        if (id_ >= 0 && close_) close_(id_);
-        id_ = H5I_INVALID_HID;
-    }
-    hid_t get() const { return id_; }
-    hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
-    bool valid() const { return id_ >= 0; }
-
-private:
-    hid_t id_ = H5I_INVALID_HID;
-    Closer close_ = nullptr;
-};
-
-// Error context: every failure names the file.
-struct Context {
-    fs::path file;
-    [[noreturn]] void fail(const std::string& what) const {
-        std::string reason = hdf5Reason();
-        std::string msg = file.string() + ": " + what;
-        if (!reason.empty()) msg += " (HDF5: " + reason + ")";
-        throw RunError(msg);
-    }
-    // HDF5 calls return a negative hid_t or herr_t on failure.
-    template <class T>
-    T check(T result, const std::string& what) const {
-        if (result < 0) fail(what);
-        return result;
-    }
-};
-
 // ---------------------------------------------------------------- writing
 
-Handle makeSpace(const Context& c, std::size_t n, int components) {
-    hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(components)};
-    return Handle(c.check(H5Screate_simple(components == 1 ? 1 : 2, dims, nullptr),
-                          "cannot create a dataspace"),
-                  H5Sclose);
-}
-
-// A contiguous dataset of n x components values; `buf` may be null when n == 0.
-void writeDataset(const Context& c, hid_t parent, const std::string& name, hid_t fileType,
-                  hid_t memType, std::size_t n, int components, const void* buf,
-                  bool componentsAttribute = false) {
-    Handle space = makeSpace(c, n, components);
-    Handle set(c.check(H5Dcreate2(parent, name.c_str(), fileType, space.get(), H5P_DEFAULT,
-                                  H5P_DEFAULT, H5P_DEFAULT),
-                       "cannot create dataset '" + name + "'"),
+// An extra array: a dataset that also records its number of components.
+void writeExtraDataset(const Context& c, hid_t group, const std::string& name, std::size_t n,
+                       int components, const double* buf) {
+    writeDataset(c, group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, components, buf);
+    Handle set(c.check(H5Dopen2(group, name.c_str(), H5P_DEFAULT), "cannot reopen dataset '" + name + "'"),
                H5Dclose);
-    if (n > 0)
-        c.check(H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf),
-                ("cannot write dataset '" + name + "'"));
-    if (componentsAttribute) {
-        Handle aspace(c.check(H5Screate(H5S_SCALAR), "cannot create a dataspace"), H5Sclose);
-        Handle attr(c.check(H5Acreate2(set.get(), "components", H5T_STD_I32LE, aspace.get(),
-                                       H5P_DEFAULT, H5P_DEFAULT),
-                            "cannot create attribute 'components' of '" + name + "'"),
-                    H5Aclose);
-        int value = components;
-        c.check(H5Awrite(attr.get(), H5T_NATIVE_INT, &value), "cannot write an attribute");
-    }
-}
-
-void writeScalarAttribute(const Context& c, hid_t obj, const std::string& name, hid_t fileType,
-                          hid_t memType, const void* value) {
-    Handle space(c.check(H5Screate(H5S_SCALAR), "cannot create a dataspace"), H5Sclose);
-    Handle attr(c.check(H5Acreate2(obj, name.c_str(), fileType, space.get(), H5P_DEFAULT,
-                                   H5P_DEFAULT),
-                        "cannot create attribute '" + name + "'"),
-                H5Aclose);
-    c.check(H5Awrite(attr.get(), memType, value), ("cannot write attribute '" + name + "'"));
-}
-
-Handle stringType(const Context& c) {
-    Handle t(c.check(H5Tcopy(H5T_C_S1), "cannot create a string type"), H5Tclose);
-    c.check(H5Tset_size(t.get(), H5T_VARIABLE), "cannot create a string type");
-    c.check(H5Tset_cset(t.get(), H5T_CSET_UTF8), "cannot create a string type");
-    return t;
-}
-
-void writeStringAttribute(const Context& c, hid_t obj, const std::string& name,
-                          const std::string& value) {
-    Handle type = stringType(c);
-    const char* ptr = value.c_str();
-    writeScalarAttribute(c, obj, name, type.get(), type.get(), &ptr);
+    const int value = components;
+    writeScalarAttribute(c, set.get(), "components", H5T_STD_I32LE, H5T_NATIVE_INT, &value);
 }
 
 void checkName(const Context& c, const std::string& name, const char* what) {
@@ -191,8 +75,7 @@ void writeContents(const Context& c, hid_t file, const ParticleSet<D>& ps, const
                          "cannot create group '/extra'"),
                  H5Gclose);
     for (const auto& e : extras)
-        writeDataset(c, group.get(), e.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, e.components,
-                     e.data.data(), true);
+        writeExtraDataset(c, group.get(), e.name, n, e.components, e.data.data());
 
     const std::int64_t nParticles = static_cast<std::int64_t>(n);
     const int dimension = D;
@@ -250,42 +133,12 @@ void validateForWrite(const Context& c, const ParticleSet<D>& ps, const StateInf
 
 // ---------------------------------------------------------------- reading
 
-bool hasLink(hid_t parent, const char* name) { return H5Lexists(parent, name, H5P_DEFAULT) > 0; }
-
-// Opens `name`, checks its shape is (n) or (n x components) and its class; returns dims.
-Handle openDataset(const Context& c, hid_t parent, const std::string& path,
-                   const std::string& name, std::vector<hsize_t>& dims) {
-    if (!hasLink(parent, name.c_str())) c.fail("missing dataset '" + path + "'");
-    Handle set(c.check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT),
-                       "cannot open dataset '" + path + "'"),
-               H5Dclose);
-    Handle space(c.check(H5Dget_space(set.get()), "cannot read the shape of '" + path + "'"),
-                 H5Sclose);
-    int rank = H5Sget_simple_extent_ndims(space.get());
-    if (rank < 1 || rank > 2)
-        c.fail("dataset '" + path + "' has rank " + std::to_string(rank) + ", expected 1 or 2");
-    dims.assign(static_cast<std::size_t>(rank), 0);
-    H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-    return set;
-}
-
-void readValues(const Context& c, hid_t set, const std::string& path, hid_t memType,
-                H5T_class_t expectedClass, std::size_t count, void* buf) {
-    Handle ftype(c.check(H5Dget_type(set), "cannot read the type of '" + path + "'"), H5Tclose);
-    if (H5Tget_class(ftype.get()) != expectedClass)
-        c.fail("dataset '" + path + "' has the wrong type (expected " +
-               (expectedClass == H5T_FLOAT ? "floating-point" : "integer") + " values)");
-    if (count == 0) return;
-    c.check(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf),
-            ("cannot read dataset '" + path + "'"));
-}
-
 // A particle field: shape (n) for components == 1, (n x components) otherwise.
 template <class T>
 void readField(const Context& c, hid_t file, const std::string& name, std::size_t n,
                int components, hid_t memType, H5T_class_t cls, T* buf) {
     std::vector<hsize_t> dims;
-    Handle set = openDataset(c, file, name, name, dims);
+    Handle set = openDataset(c, file, name, dims);
     const bool shapeOk = components == 1 ? (dims.size() == 1 && dims[0] == n) ||
                                                (dims.size() == 2 && dims[0] == n && dims[1] == 1)
                                          : (dims.size() == 2 && dims[0] == n &&
@@ -304,26 +157,6 @@ void readField(const Context& c, hid_t file, const std::string& name, std::size_
         c.fail(msg);
     }
     readValues(c, set.get(), name, memType, cls, n * static_cast<std::size_t>(components), buf);
-}
-
-// Reads a scalar attribute as `memType`; returns false if it does not exist.
-bool readAttribute(const Context& c, hid_t obj, const char* name, hid_t memType, void* value) {
-    htri_t exists = H5Aexists(obj, name);
-    if (exists < 0) c.fail(std::string("cannot query attribute '") + name + "'");
-    if (exists == 0) return false;
-    Handle attr(c.check(H5Aopen(obj, name, H5P_DEFAULT),
-                        std::string("cannot open attribute '") + name + "'"),
-                H5Aclose);
-    Handle space(c.check(H5Aget_space(attr.get()), "cannot read an attribute's shape"), H5Sclose);
-    if (H5Sget_simple_extent_npoints(space.get()) != 1)
-        c.fail(std::string("attribute '") + name + "' is not a single value");
-    Handle ftype(c.check(H5Aget_type(attr.get()), "cannot read an attribute's type"), H5Tclose);
-    H5T_class_t cls = H5Tget_class(ftype.get());
-    if (cls != H5T_INTEGER && cls != H5T_FLOAT)
-        c.fail(std::string("attribute '") + name + "' is not a number");
-    c.check(H5Aread(attr.get(), memType, value),
-            (std::string("cannot read attribute '") + name + "'"));
-    return true;
 }
 
 void requireAttribute(const Context& c, hid_t obj, const char* name, hid_t memType, void* value) {
@@ -416,7 +249,7 @@ void readExtras(const Context& c, hid_t file, std::size_t n, std::vector<ExtraAr
         const std::string path = "/extra/" + name;
 
         std::vector<hsize_t> dims;
-        Handle set = openDataset(c, group.get(), path, name, dims);
+        Handle set = openDataset(c, group.get(), name, dims, path);
         if (dims[0] != n)
             c.fail("dataset '" + path + "' has " + std::to_string(dims[0]) +
                    " rows, expected one per particle (" + std::to_string(n) + ")");
@@ -437,54 +270,15 @@ void readExtras(const Context& c, hid_t file, std::size_t n, std::vector<ExtraAr
     }
 }
 
-Handle openForRead(const Context& c) {
-    silenceHdf5();
-    std::error_code ec;
-    if (!fs::exists(c.file, ec)) throw RunError(c.file.string() + ": state file does not exist");
-    if (!fs::is_regular_file(c.file, ec))
-        throw RunError(c.file.string() + ": state file is not a regular file");
-    htri_t isHdf5 = H5Fis_hdf5(c.file.c_str());
-    if (isHdf5 <= 0) {
-        H5Eclear2(H5E_DEFAULT);
-        throw RunError(c.file.string() +
-                       ": not an HDF5 file (truncated or corrupt state file?)");
-    }
-    Handle fapl(c.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a property list"), H5Pclose);
-    H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
-    return Handle(c.check(H5Fopen(c.file.c_str(), H5F_ACC_RDONLY, fapl.get()),
-                          "cannot open state file (corrupt or truncated?)"),
-                  H5Fclose);
-}
+Handle openForRead(const Context& c) { return hdf5::openForRead(c, "state file"); }
 
 } // namespace
 
 template <int D>
 void writeStateFile(const fs::path& file, const ParticleSet<D>& particles, const StateInfo& info,
                     const std::vector<ExtraArray>& extras) {
-    silenceHdf5();
-    Context c{file};
-    validateForWrite(c, particles, info, extras);
-
-    fs::path tmp = file;
-    tmp += ".tmp";
-    std::error_code ec;
-    if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
-    try {
-        Handle fapl(c.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a property list"),
-                    H5Pclose);
-        c.check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "cannot set close degree");
-        Handle h(c.check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
-                         "cannot create " + tmp.string()),
-                 H5Fclose);
-        writeContents(c, h.get(), particles, info, extras);
-        c.check(H5Fflush(h.get(), H5F_SCOPE_GLOBAL), "cannot flush the file (disk full?)");
-        if (H5Fclose(h.release()) < 0) c.fail("cannot close the file (disk full?)");
-    } catch (...) {
-        std::error_code ignore;
-        fs::remove(tmp, ignore);
-        throw;
-    }
-    commitTempFile(tmp, file);
+    validateForWrite(Context{file}, particles, info, extras);
+    writeFileAtomically(file, [&](const Context& c, hid_t h) { writeContents(c, h, particles, info, extras); });
 }
 
 template <int D>
