@@ -139,11 +139,33 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
             aligned = aligned && isMultiple(w.box.max[k] - w.box.min[k], dp) &&
                       isMultiple(w.box.min[k] - lattice.origin[k], dp);
         }
-        if (!aligned)
+        if (!aligned) {
+            auto& box = static_cast<BoxWall<D>&>(*walls[std::size_t(&w - pre.walls.data())]);
+            box.snapToLattice(lattice);
+            std::string moved;
+            for (int k = 0; k < D; ++k)
+                for (int side = 0; side < 2; ++side) {
+                    const Real given = side ? w.box.max[k] : w.box.min[k];
+                    const Real now = side ? box.innerMax()[k] : box.innerMin()[k];
+                    if (std::abs(now - given) > tol)
+                        moved += std::string(moved.empty() ? "" : ", ") + (side ? "max " : "min ") +
+                                 axisName(k) + " " + num(given) + " -> " + num(now);
+                }
             r.warnings.push_back("wall '" + w.name +
                                  "': its faces are not on the lattice (box sizes and offsets "
                                  "from the first wall are not multiples of dp = " + num(dp) +
-                                 "); particles are placed on the nearest lattice points");
+                                 "); the faces move to the lattice planes the particles represent (" +
+                                 moved + ") for every wall method");
+        }
+    }
+    r.wallBoxes.assign(pre.walls.size(), Box{});
+    for (std::size_t w = 0; w < pre.walls.size(); ++w) {
+        if (pre.walls[w].kind != "box") continue;
+        const auto& box = static_cast<const BoxWall<D>&>(*walls[w]);
+        for (int k = 0; k < D; ++k) {
+            r.wallBoxes[w].min[k] = box.innerMin()[k];
+            r.wallBoxes[w].max[k] = box.innerMax()[k];
+        }
     }
 
     std::vector<Index<D>> idx;                   // lattice index of every particle
@@ -246,10 +268,13 @@ InitialParticles<D> buildInitialParticles(const PreProcessSettings& pre,
         // reaching beyond it is reported as clipped.
         const Bounds<D> rb = region->bounds();
         const Bounds<D> loopBounds = rb.intersect(containerBounds);
+        // Reaching up to dp/2 past a face takes in no lattice point beyond it (a face lies
+        // half-way between lattice points; an off-lattice tank face was moved by up to dp/2).
         bool beyond = false;
+        const Real reach = Real(0.5) * dp + tol;
         for (int k = 0; k < D; ++k)
-            beyond = beyond || rb.min[k] < containerBounds.min[k] - tol ||
-                     rb.max[k] > containerBounds.max[k] + tol;
+            beyond = beyond || rb.min[k] < containerBounds.min[k] - reach ||
+                     rb.max[k] > containerBounds.max[k] + reach;
         if (!loopBounds.empty()) {
             if (!loopBounds.bounded())
                 throw InputError(pf, f.line, key, "a fluid region inside a closed box wall or the domain");

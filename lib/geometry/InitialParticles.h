@@ -57,6 +57,10 @@ struct InitialParticles {
     // Every wall particle (ids 0..nWall-1, in order): the normal and distance of the nearest
     // wall surface (constant/boundaryParticles.h5, docs/preprocessing.md "Wall normals").
     BoundaryParticleData<D> boundary;
+    // Per wall entry (in order): for a `box` tank, its inner faces as the particles represent
+    // them (an off-lattice face moved to its lattice plane, see BoxWall::snapToLattice); for
+    // other walls the entry is unused (zero). Boundary elements and forces use these faces.
+    std::vector<Box> wallBoxes;
 
     std::size_t nWall = 0;
     std::size_t nFluid = 0;

@@ -66,6 +66,24 @@ public:
                   std::vector<Index<D>>& out) const override {
         boxWallIndices<D>(lattice, min_, max_, open_, nLayers, out);
     }
+    // A face off the lattice is moved to the lattice plane its particles represent: half-way
+    // between the last inner lattice point and the first wall particle (at most dp/2 away).
+    // Without this a wall particle can sit on the given face (distance 0) with the fluid a
+    // whole dp away, and the wall normals, the LUST stencil and the boundary elements would
+    // describe another tank than the particles do (LUST then blew up in the SPHERIC 2 tank,
+    // 3.22 m long at dp 0.04: density 1304 kg/m^3 at a far corner at t = 0.054 s).
+    // The particle indices do not change (lattice.inside() of the moved faces is the same).
+    void snapToLattice(const Lattice<D>& lattice) {
+        for (int k = 0; k < D; ++k) {
+            const IndexRange r = lattice.inside(k, min_[k], max_[k]);
+            min_[k] = lattice.origin[k] + Real(r.lo) * lattice.dp;
+            max_[k] = lattice.origin[k] + Real(r.hi + 1) * lattice.dp;
+        }
+        inside_ = BoxRegion<D>(min_, max_, tol_);
+    }
+    const Vec<D>& innerMin() const { return min_; }
+    const Vec<D>& innerMax() const { return max_; }
+
     // Fluid may fill the inner box (also below an open face: never beyond the box).
     const Region<D>& fluidSide() const override { return inside_; }
     Vec<D> anchor() const override { return min_; }

@@ -254,6 +254,29 @@ TEST(Fluid, unalignedWallWarns) {
     ASSERT_EQ(r.warnings.size(), 1u);
     EXPECT_NE(r.warnings[0].find("tank"), std::string::npos);
     EXPECT_EQ(r.nFluid, 30u);   // points at 0.05 .. 0.95 in x: 10 columns
+    EXPECT_NE(r.warnings[0].find("max x 1.03 -> 1"), std::string::npos) << r.warnings[0];
+}
+
+// An off-lattice face moves to the lattice plane its particles represent (half-way between
+// the last fluid column at 0.95 and the first wall column at 1.05), so the wall normals, the
+// LUST stencil and the boundary elements describe the tank the particles form: every wall
+// particle's distance is then (k + 1/2) dp, as with an aligned tank. Before the move, the
+// column at 1.05 had distance 0.02 from the given face 1.03, and LUST blew up at such a face.
+TEST(Fluid, unalignedBoxFacesMoveToTheLattice) {
+    PreProcessSettings pre;
+    pre.dp = 0.1;
+    pre.walls = {boxWall("tank", {0, 0, 0}, {1.03, 1, 0})};
+    pre.fluids = {fillBelow("water", 0.3)};
+    auto r = buildInitialParticles<2>(pre, water(2), Schemes{});
+    ASSERT_EQ(r.wallBoxes.size(), 1u);
+    EXPECT_NEAR(r.wallBoxes[0].max[0], 1.0, 1e-12);
+    EXPECT_NEAR(r.wallBoxes[0].min[0], 0.0, 1e-12);
+    EXPECT_NEAR(r.wallBoxes[0].max[1], 1.0, 1e-12);
+    for (std::size_t i = 0; i < r.nWall; ++i) {
+        const double layers = r.boundary.distance[i] / pre.dp - 0.5;
+        EXPECT_NEAR(layers, std::round(layers), 1e-9) << "wall particle " << i;
+        EXPECT_GE(r.boundary.distance[i], 0.5 * pre.dp - 1e-12) << "wall particle " << i;
+    }
 }
 
 // Every lattice point within one kernel support of a fluid particle that lies outside the

@@ -28,7 +28,9 @@ void check(const CaseSettings& cs, const Expected& e) {
     EXPECT_EQ(r.nWall, e.wall) << e.dir;
     EXPECT_NEAR(r.Hfluid, e.Hfluid, 1e-9) << e.dir;
     EXPECT_NEAR(r.c0, cs.physics.equationOfState.coefSound * std::sqrt(9.81 * e.Hfluid), 1e-9);
-    EXPECT_EQ(r.warnings.size(), e.warnings) << e.dir << ": " << (r.warnings.empty() ? "" : r.warnings[0]);
+    std::string all;
+    for (const auto& w : r.warnings) all += "\n  " + w;
+    EXPECT_EQ(r.warnings.size(), e.warnings) << e.dir << ":" << all;
 }
 
 } // namespace

@@ -195,7 +195,9 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
         std::size_t w = 0;
         for (const auto& e : r.entries) {
             if (!e.wall) continue;
-            const Box& b = cs.preProcess->walls[w++].box;
+            // box tanks: the faces as the particles represent them (InitialParticles::wallBoxes)
+            const Box& b = cs.preProcess->walls[w].kind == "box" ? r.wallBoxes[w] : cs.preProcess->walls[w].box;
+            ++w;
             patches << e.name << ' ' << first << ' ' << e.count << ' ' << b.min[0] << ' ' << b.min[1] << ' '
                     << b.min[2] << ' ' << b.max[0] << ' ' << b.max[1] << ' ' << b.max[2] << ' ';
             first += std::int64_t(e.count);
@@ -214,10 +216,11 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
         BoundaryElementSet<D> elements;
         for (const WallSpec& w : cs.preProcess->walls) {
             if (w.kind == "box") {
+                const Box& b = r.wallBoxes[std::size_t(&w - cs.preProcess->walls.data())];
                 Vec<D> lo, hi;
                 for (int k = 0; k < D; ++k) {
-                    lo[k] = w.box.min[k];
-                    hi[k] = w.box.max[k];
+                    lo[k] = b.min[k];
+                    hi[k] = b.max[k];
                 }
                 geometry::appendBoxTankElements<D>(w.name, lo, hi, w.openFaces, dpBE, elements);
             } else if constexpr (D == 3) {
