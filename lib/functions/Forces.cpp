@@ -9,39 +9,12 @@
 #include "physics/LaminarViscosity.h"
 
 #include <cmath>
-#include <limits>
 
 namespace sph {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-// A wall particle belongs to the face of its box along whose axis it lies farthest outside
-// the inner box; ties (the corners) go to the later axis, so the floor carries the corners
-// under it.
-template <int D>
-bool inPatch(const FunctionContext::WallPatch& w, std::int64_t id, const Vec<D>& x) {
-    if (id < w.first || id >= w.first + w.count) return false;
-    if (w.faceAxis < 0) return true;
-    int axis = -1;
-    double far = 0;
-    bool maxSide = false;
-    for (int k = 0; k < D; ++k) {
-        const double below = w.boxMin[k] - x[k], above = x[k] - w.boxMax[k];
-        const double d = std::max(below, above);
-        if (d > 0 && d >= far) {
-            far = d;
-            axis = k;
-            maxSide = above > below;
-        }
-    }
-    return axis == w.faceAxis && maxSide == w.faceMax;
-}
 
 template <int D, class Kernel>
 WallForces sumForces(SampleInput<D>& in, const std::vector<FunctionContext::WallPatch>& patches, const Vector3& cofr) {
@@ -89,44 +62,12 @@ WallForces sumForces(SampleInput<D>& in, const std::vector<FunctionContext::Wall
                 out.pressure[a] += fp[a];
                 out.viscous[a] += fv[a];
             }
-            const auto mp = cross(arm, fp), mv = cross(arm, fv);
+            const auto mp = cross3(arm, fp), mv = cross3(arm, fv);
             for (int a = 0; a < 3; ++a) {
                 out.pressureMoment[a] += mp[a];
                 out.viscousMoment[a] += mv[a];
             }
         });
-    }
-    return out;
-}
-
-// boundary: lust: the solver's force on each wall particle (FunctionContext::
-// lustWallParticleForces, by wall id: the reaction -m_i a_i^wall of each fluid particle's
-// fictitious-particle acceleration, given to its nearest wall particle, docs/boundary-
-// conditions.md "Wall forces"), summed over the patch's wall particles. The solver keeps the
-// pressure and viscous parts of a_i^wall together, so the sum is written as the pressure
-// force and the viscous force is zero (docs/postprocessing.md).
-template <int D>
-WallForces lustForces(SampleInput<D>& in, const std::vector<FunctionContext::WallPatch>& patches, const Vector3& cofr) {
-    WallForces out;
-    const auto& P = in.P;
-    const std::vector<Vector3> f = in.ctx.lustWallParticleForces();
-    if (f.empty()) {   // before the solver's first force evaluation (sphFoam's start-time sample)
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        for (auto* v : {&out.pressure, &out.viscous, &out.pressureMoment, &out.viscousMoment}) v->fill(nan);
-        return out;
-    }
-    for (std::size_t j = 0; j < P.size(); ++j) {
-        if (P.type[j] != static_cast<std::uint8_t>(ParticleType::wall)) continue;
-        const std::int64_t id = P.id[j];
-        if (id < 0 || std::size_t(id) >= f.size()) continue;
-        bool member = false;
-        for (const auto& w : patches) member = member || inPatch(w, id, P.x[j]);
-        if (!member) continue;
-        std::array<double, 3> arm{0, 0, 0};
-        for (int a = 0; a < D; ++a) arm[a] = P.x[j][a] - cofr[a];
-        for (int a = 0; a < 3; ++a) out.pressure[a] += f[id][a];
-        const auto m = cross(arm, f[id]);
-        for (int a = 0; a < 3; ++a) out.pressureMoment[a] += m[a];
     }
     return out;
 }
@@ -139,7 +80,6 @@ std::string vec3(const std::array<double, 3>& v) {
 
 template <int D>
 WallForces wallForces(SampleInput<D>& in, const std::vector<FunctionContext::WallPatch>& patches, const Vector3& cofr) {
-    if (in.ctx.boundary == BoundaryType::lust) return lustForces(in, patches, cofr);
     switch (in.ctx.kernel) {
         case KernelType::cubicSpline: return sumForces<D, CubicSpline<D>>(in, patches, cofr);
         case KernelType::quinticSpline: return sumForces<D, QuinticSpline<D>>(in, patches, cofr);
@@ -151,16 +91,9 @@ WallForces wallForces(SampleInput<D>& in, const std::vector<FunctionContext::Wal
 template <int D>
 Forces<D>::Forces(const FunctionObjectSpec& spec, const FunctionContext& ctx) : FunctionObject<D>(spec) {
     // "tank" is a whole wall entry; "tank.left" one face of its box (face names as `open:`).
-    // Only DBC wall forces can be computed from the particles alone (docs/postprocessing.md).
-    if (ctx.boundary == BoundaryType::lust && !ctx.lustWallParticleForces)
-        throw InputError(ctx.dictFile.string(), spec.line, functionKey(ctx, spec, "type"),
-                         "forces with boundary lust only at runtime: the LUST wall forces come from the "
-                         "solver's fictitious particles, which the stored time folders do not hold; add '" +
-                             spec.name + "' to the functions of system/controlDict and run sphFoam");
-    if (ctx.boundary == BoundaryType::integral)
-        throw InputError(ctx.dictFile.string(), spec.line, functionKey(ctx, spec, "type"),
-                         "forces is not implemented for boundary integral yet (docs/postprocessing.md); "
-                         "use boundary dbc or lust");
+    // LUST and INTEGRAL read the case's wall data (constant/) here, before any file is written.
+    if (ctx.boundary == BoundaryType::lust) lust_ = std::make_unique<LustWallForces<D>>(ctx);
+    if (ctx.boundary == BoundaryType::integral) integral_ = std::make_unique<IntegralWallForces<D>>(ctx);
     static const char* faces2[] = {"left", "right", "bottom", "top"};
     static const char* faces3[] = {"left", "right", "front", "back", "bottom", "top"};
     for (const auto& name : spec.patches) {
@@ -214,7 +147,10 @@ void Forces<D>::open(const fs::path& dir) {
 
 template <int D>
 void Forces<D>::sample(double time, SampleInput<D>& in) {
-    last_ = wallForces(in, patches_, this->spec().CofR);
+    const Vector3& cofr = this->spec().CofR;
+    if (lust_) last_ = lust_->sum(in.P, patches_, cofr);
+    else if (integral_) last_ = integral_->sum(in.P, patches_, cofr);
+    else last_ = wallForces(in, patches_, cofr);
     const std::string t = formatSampleTime(time);
     const std::string zero = "(0 0 0)";
     dat_.append(alignLeft(t, 21) + "(" + vec3(last_.pressure) + " " + vec3(last_.viscous) + " " + zero + ") (" +

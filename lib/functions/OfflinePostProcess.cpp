@@ -83,7 +83,7 @@ FunctionDefinition findFunction(const OfflineRequest& r) {
             if (!isImplementedFunctionType(d.spec.type))
                 throw PostProcessError("function '" + r.function + "' has type '" + d.spec.type +
                                        "', which sphPostProcess does not implement yet (available: probes, "
-                                       "waterHeight, surgeFront)");
+                                       "waterHeight, surgeFront, forces)");
             return d;
         }
         known += (known.empty() ? "" : ", ") + d.spec.name;

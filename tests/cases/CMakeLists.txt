@@ -266,16 +266,56 @@ sph_case_check(physics_lust_stillWater2D_hydrostatic physics_lust_stillWater2D p
 
 # ---- forces with LUST walls (issue #6, docs/postprocessing.md "forces"): the settled still-water
 # tank of physics_stillWater2D (dp 0.025, 5 s) with boundary lust, forces sampled at runtime by
-# sphFoam (LUST wall forces exist only in the solver). Checked at 5 s: the whole tank carries the
-# weight within 2 % and its left wall takes rho0 g d^2/2 within 3 % (the issue's limits). The
-# floor alone (limit 2 %) is NOT checked: it measures 2.9 % short of the weight at 5 s, the side
-# walls carrying about 1.1 % each as a vertical force (docs/postprocessing.md). About 5 min on
-# one thread (280 s measured). Offline, sphPostProcess must refuse forces for LUST with an input error.
+# sphFoam. Checked at 5 s: the whole tank and its floor carry the weight within 2 % and its left
+# wall takes rho0 g d^2/2 within 3 % (the issue's limits). Measured: -0.95 %, -0.99 %, -1.20 %
+# (the floor read -2.93 % while each fluid particle's whole fictitious reaction went to the wall
+# particle nearest to it: the floor's support of the bottom-corner particles landed on the side
+# walls; now each pair's reaction goes to the wall particle at its fictitious particle). About
+# 5 min on one thread (280 s measured). Offline, sphPostProcess recomputes the forces at the
+# stored times (0..5 s) from state.h5 and constant/boundaryParticles.h5 with the same code: each
+# row equal to the runtime row of that time.
 add_test(NAME physics_lust_tankForces2D COMMAND ${S}/tankForces.sh --run ${W}/physics_lust_tankForces2D
   ${T}/stillWater/stillWater2D system/sphSchemes:boundary=lust system/controlDict:writeInterval=1)
 set_tests_properties(physics_lust_tankForces2D PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
   FIXTURES_SETUP physics_lust_tankForces2D)
 sph_case_check(physics_lust_tankForces2D_tankForce physics_lust_tankForces2D physics
-  ${S}/tankForces.sh --runtime ${W}/physics_lust_tankForces2D 5 tank left)
-sph_case_check(physics_lust_tankForces2D_offlineForcesRefused physics_lust_tankForces2D physics
-  ${S}/tankForces.sh --offlineRefused ${W}/physics_lust_tankForces2D 5)
+  ${S}/tankForces.sh --runtime ${W}/physics_lust_tankForces2D 5 tank floor left)
+sph_case_check(physics_lust_tankForces2D_offlineMatch physics_lust_tankForces2D physics
+  ${S}/tankForces.sh --offlineMatch ${W}/physics_lust_tankForces2D)
+
+# ---- forces with INTEGRAL walls (issue #6, docs/postprocessing.md "forces"): the settled tank of
+# physics_integralTank2D (0.5 m of water in a 0.6 m tank, dp 0.02, h/dp 4, 2 s; about 35 s on one
+# thread), the three forces functions sampled by sphFoam every 0.01 s. At 2 s the whole tank and its
+# floor carry the fluid weight within 2 % and the left wall takes rho0 g d^2/2 within 3 % (issue 6's
+# limits; d from the fluid volume over the tank width 0.6 m: INTEGRAL lets particles nearer a wall
+# than dp/2, so the fluid's extent would overstate the width). Measured: -0.81 %, -0.81 %, -0.69 %.
+# Then sphPostProcess recomputes the three at every stored time (0, 0.5, ..., 2 s) from state.h5 and
+# constant/boundaryElements: each row equal to the runtime row of that time.
+add_test(NAME physics_integral_tankForces2D COMMAND ${S}/tankForces.sh --run ${W}/physics_integral_tankForces2D ${IT})
+set_tests_properties(physics_integral_tankForces2D PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
+  FIXTURES_SETUP physics_integral_tankForces2D)
+sph_case_check(physics_integral_tankForces2D_tankForce physics_integral_tankForces2D physics
+  ${S}/tankForces.sh --runtime ${W}/physics_integral_tankForces2D 2 tank floor left@0:0.6)
+sph_case_check(physics_integral_tankForces2D_offlineMatch physics_integral_tankForces2D physics
+  ${S}/tankForces.sh --offlineMatch ${W}/physics_integral_tankForces2D)
+
+# ---- forces: runtime and offline sampling of the same stored run agree at the stored times, for
+# each wall treatment (issue #6). Short runs (a few seconds each on one thread): the three forces
+# functions of tankForces.sh sampled by sphFoam, then recomputed by sphPostProcess from the time
+# folders; every offline row equal to the runtime row of the same time (tankForces.sh --offlineMatch).
+foreach(b dbc lust)
+  add_test(NAME forces_${b}_stillWater2D COMMAND ${S}/tankForces.sh --run ${W}/forces_${b}_stillWater2D
+    ${T}/stillWater/stillWater2D system/sphSchemes:boundary=${b} system/preProcessDict:dp=0.05
+    system/controlDict:endTime=0.5 system/controlDict:writeInterval=0.25)
+  set_tests_properties(forces_${b}_stillWater2D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}"
+    FIXTURES_SETUP forces_${b}_stillWater2D)
+  sph_case_check(forces_${b}_stillWater2D_offlineMatch forces_${b}_stillWater2D integration
+    ${S}/tankForces.sh --offlineMatch ${W}/forces_${b}_stillWater2D)
+endforeach()
+add_test(NAME forces_integral_tank2D COMMAND ${S}/tankForces.sh --run ${W}/forces_integral_tank2D ${IT}
+  system/controlDict:endTime=0.5 system/controlDict:writeInterval=0.25)
+set_tests_properties(forces_integral_tank2D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}"
+  FIXTURES_SETUP forces_integral_tank2D)
+sph_case_check(forces_integral_tank2D_offlineMatch forces_integral_tank2D integration
+  ${S}/tankForces.sh --offlineMatch ${W}/forces_integral_tank2D)
+

@@ -7,7 +7,9 @@
 //   sphCheck inside CASE XMIN YMIN [ZMIN] XMAX YMAX [ZMAX]   fluid stays in the tank, all times
 //   sphCheck mass CASE                               total mass equal in every time folder
 //   sphCheck tankForce CASE TIME CSV TOL             forces.csv's vertical force vs the fluid weight
-//   sphCheck sideThrust CASE TIME CSV TOL            forces.csv's horizontal force vs rho0 g d^2 / 2
+//   sphCheck sideThrust CASE TIME CSV TOL [XMIN XMAX] forces.csv's horizontal force vs rho0 g d^2 / 2
+//                                                    (d from the volume over XMAX - XMIN, or the fluid's extent)
+//   sphCheck forcesMatch CSV_A CSV_B TOL             every row of B equals A's row of the same time
 //   sphCheck excluded CASE                           particles + excluded = initial count, ids agree
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
 //   sphCheck gap CASE TIME FLOOR XMIN XMAX MAXGAP    fluid-floor gap of the lowest row (2-D)
@@ -16,6 +18,8 @@
 //                                                    rows over the tank vs rho g (H - z), H from the volume
 //   sphCheck massVR CASE                             total mass equal to round-off in every time folder
 //                                                    while particles split and merge
+//   sphCheck fewerParticles CASE REFERENCE          CASE holds fewer particles (all, and fluid) than
+//                                                    REFERENCE at every time both wrote (2-D/3-D)
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 
@@ -318,7 +322,10 @@ std::vector<double> lastForcesRow(const fs::path& csv) {
 
 // Side wall of a settled 2-D tank: the horizontal force on the face against the hydrostatic
 // thrust rho0 g d^2 / 2 per unit width, d the depth the water's volume gives.
-int sideThrust(const fs::path& caseDir, const std::string& time, const fs::path& csv, double tol) {
+// With XMIN < XMAX the width is the tank's, not the fluid's extent (INTEGRAL lets particles come
+// nearer a wall than dp/2, which makes the extent too wide by up to dp).
+int sideThrust(const fs::path& caseDir, const std::string& time, const fs::path& csv, double tol, double tankXmin = 0,
+               double tankXmax = 0) {
     auto L = load<2>(caseDir / time / "state.h5");
     const double dp = attr(L.info, "dp"), rho0 = attr(L.info, "rho0");
     double floor = 1e30, xmin = 1e30, xmax = -1e30, volume = 0;
@@ -329,6 +336,10 @@ int sideThrust(const fs::path& caseDir, const std::string& time, const fs::path&
         xmax = std::max(xmax, L.P.x[i][0] + 0.5 * dp);
         volume += L.P.mass[i] / L.P.rho[i];
     }
+    if (tankXmax > tankXmin) {
+        xmin = tankXmin;
+        xmax = tankXmax;
+    }
     const double depth = volume / (xmax - xmin);
     const double thrust = 0.5 * rho0 * 9.81 * depth * depth;
     const auto v = lastForcesRow(csv);
@@ -338,6 +349,53 @@ int sideThrust(const fs::path& caseDir, const std::string& time, const fs::path&
                 "%+.3f %% (tolerance %.1f %%)\n",
                 time.c_str(), horizontal, thrust, depth, 100 * err, 100 * tol);
     return std::fabs(err) <= tol ? 0 : 1;
+}
+
+// Runtime against offline forces: every data row of B (offline, a few stored times) must have
+// a row of A (runtime) with the same time column, and all 12 values must agree within TOL times
+// the row's largest force (for the 6 force columns) and largest moment (for the 6 moment ones).
+int forcesMatch(const fs::path& a, const fs::path& b, double tol) {
+    auto rows = [](const fs::path& f) {
+        std::vector<std::pair<std::string, std::vector<double>>> out;
+        std::ifstream in(f);
+        if (!in) throw std::runtime_error("cannot read " + f.string());
+        for (std::string line; std::getline(in, line);) {
+            if (line.empty() || line[0] == 'T') continue;
+            std::istringstream s(line);
+            std::string t, cell;
+            std::getline(s, t, ',');
+            std::vector<double> v;
+            while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
+            if (v.size() != 12) throw std::runtime_error("a row of " + f.string() + " has not 12 values");
+            out.emplace_back(t, v);
+        }
+        return out;
+    };
+    const auto A = rows(a), B = rows(b);
+    int bad = 0;
+    double worst = 0;
+    for (const auto& [t, vb] : B) {
+        auto it = std::find_if(A.begin(), A.end(), [&](const auto& r) { return r.first == t; });
+        if (it == A.end()) {
+            std::printf("forcesMatch: no row at t = %s in %s\n", t.c_str(), a.string().c_str());
+            ++bad;
+            continue;
+        }
+        double scaleF = 0, scaleM = 0, dF = 0, dM = 0;
+        for (int k = 0; k < 12; ++k) {
+            const double m = std::max(std::fabs(vb[k]), std::fabs(it->second[k]));
+            const double d = std::fabs(vb[k] - it->second[k]);
+            if (k < 6) { scaleF = std::max(scaleF, m); dF = std::max(dF, d); }
+            else { scaleM = std::max(scaleM, m); dM = std::max(dM, d); }
+        }
+        const double rel = std::max(scaleF > 0 ? dF / scaleF : dF, scaleM > 0 ? dM / scaleM : dM);
+        worst = std::max(worst, rel);
+        std::printf("forcesMatch: t = %s: largest difference %.3g of the row's largest force/moment\n", t.c_str(), rel);
+        bad += !(rel <= tol);
+    }
+    std::printf("forcesMatch: %zu rows compared, largest relative difference %.3g (tolerance %.1g)\n", B.size(), worst,
+                tol);
+    return bad || B.empty() ? 1 : 0;
 }
 
 template <int D>
@@ -563,6 +621,35 @@ int hydrostaticTank(const fs::path& caseDir, const std::string& time, double tol
     if (vmax > speedFrac * vRef) ++failures;
     return failures || checked < 5 ? 1 : 0;
 }
+
+// Variable resolution against a uniform run: at every time written by both cases (times equal
+// to 1e-9 s), CASE must hold fewer particles than REFERENCE, counting all of them (the cost of a
+// step) and the fluid ones alone. At least 5 common times (else the comparison says nothing).
+template <int D>
+int fewerParticles(const fs::path& caseDir, const fs::path& refDir) {
+    auto counts = [](const fs::path& file, std::size_t& fluid) {
+        auto L = load<D>(file);
+        fluid = 0;
+        for (std::size_t i = 0; i < L.P.size(); ++i) fluid += L.P.type[i] == 0;
+        return L.P.size();
+    };
+    const auto ref = listTimeFolders(refDir);
+    int failures = 0, common = 0;
+    std::printf("fewerParticles: %8s %10s %10s %12s %12s\n", "t [s]", "all", "all ref", "fluid", "fluid ref");
+    for (const auto& tf : listTimeFolders(caseDir)) {
+        if (!fs::exists(tf.path / "state.h5")) continue;
+        auto it = std::find_if(ref.begin(), ref.end(), [&](const auto& r) { return std::fabs(r.time - tf.time) < 1e-9; });
+        if (it == ref.end() || !fs::exists(it->path / "state.h5")) continue;
+        std::size_t f = 0, fr = 0;
+        const std::size_t n = counts(tf.path / "state.h5", f), nr = counts(it->path / "state.h5", fr);
+        const bool ok = n < nr && f < fr;
+        failures += !ok;
+        ++common;
+        std::printf("                %8.3f %10zu %10zu %12zu %12zu%s\n", tf.time, n, nr, f, fr, ok ? "" : "  <-- not fewer");
+    }
+    std::printf("  %d common times, %d with not fewer particles\n", common, failures);
+    return failures || common < 5 ? 1 : 0;
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -594,6 +681,9 @@ int main(int argc, char** argv) {
         }
         if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
         if (cmd == "sideThrust" && argc == 6) return sideThrust(argv[2], argv[3], argv[4], std::stod(argv[5]));
+        if (cmd == "sideThrust" && argc == 8)
+            return sideThrust(argv[2], argv[3], argv[4], std::stod(argv[5]), std::stod(argv[6]), std::stod(argv[7]));
+        if (cmd == "forcesMatch" && argc == 5) return forcesMatch(argv[2], argv[3], std::stod(argv[4]));
         if (cmd == "tankForce" && argc == 6)
             return dimensionOf(argv[2]) == 2 ? tankForce<2>(argv[2], argv[3], argv[4], std::stod(argv[5]))
                                              : tankForce<3>(argv[2], argv[3], argv[4], std::stod(argv[5]));
@@ -601,6 +691,8 @@ int main(int argc, char** argv) {
             return dimensionOf(argv[2]) == 2 ? excluded<2>(argv[2]) : excluded<3>(argv[2]);
         if (cmd == "gap" && argc == 8)
             return gap(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]), std::stod(argv[7]));
+        if (cmd == "fewerParticles" && argc == 4)
+            return dimensionOf(argv[2]) == 2 ? fewerParticles<2>(argv[2], argv[3]) : fewerParticles<3>(argv[2], argv[3]);
         if (cmd == "massVR" && argc == 3) return dimensionOf(argv[2]) == 2 ? massVR<2>(argv[2]) : massVR<3>(argv[2]);
         if (cmd == "hydrostaticVR" && argc == 7)
             return hydrostaticVR(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));

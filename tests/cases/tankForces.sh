@@ -6,21 +6,25 @@
 #  - its left wall (face tank.left) takes the hydrostatic thrust rho0 g d^2 / 2 within 3 %.
 #
 # tankForces.sh --run WORK SOURCE_CASE [FILE:KEY=VALUE ...]
-# Runtime variant (for boundary lust, whose wall forces only sphFoam has): copies SOURCE_CASE,
-# adds the same three forces functions to its controlDict `functions` (sampled every 0.01 s),
+# Runtime variant: copies SOURCE_CASE, adds the same three forces functions to its controlDict
+# `functions` (sampled every 0.01 s; a `functions:` block is added if there is none),
 # and runs it with runCase.sh WORK (edits as there).
-# tankForces.sh --runtime CASE TIME [tank] [floor] [left]
+# tankForces.sh --runtime CASE TIME [tank] [floor] [left | left@XMIN:XMAX]
 # Checks the last rows (at the run's end time TIME) of those runtime files with the same
-# tolerances (the named checks; all three by default).
-# tankForces.sh --offlineRefused CASE TIME
-# sphPostProcess refuses forces offline for a LUST case (an input error with the reason,
-# nothing written under postProcessing/).
+# tolerances (the named checks; all three by default). left@XMIN:XMAX takes the water depth
+# from the fluid volume over the tank width XMAX - XMIN instead of the fluid's extent.
+# tankForces.sh --offlineMatch CASE
+# sphPostProcess recomputes the three functions (under other names) at every stored time
+# folder from state.h5 and constant/, and each offline row must equal the runtime row of the
+# same time: the same code on the same (double-precision) state, so they differ only by the
+# csv's 10 significant digits (a relative 5e-10); tolerance 1e-9 of the row's largest value.
 set -euo pipefail
 here=$(cd "${0%/*}" && pwd)
 if [ "$1" = --run ]; then
     work=$2; src=$3; shift 3
     stage="$work.source"
     rm -rf "$stage"; mkdir -p "$(dirname "$stage")"; cp -r "$src" "$stage"
+    grep -q '^functions:' "$stage/system/controlDict" || printf 'functions:\n' >> "$stage/system/controlDict"
     sed -i '/^functions:/a\
   tankForces:  {type: forces, patches: [tank], CofR: [1, 0], sampleInterval: 0.01}\
   floorForces: {type: forces, patches: [tank.bottom], CofR: [1, 0], sampleInterval: 0.01}\
@@ -43,26 +47,29 @@ if [ "$1" = --runtime ]; then
             tank)  "$SPH_CHECK" tankForce "$c" "$t" "$c/postProcessing/tankForces/0/forces.csv" 0.02 || status=1 ;;
             floor) "$SPH_CHECK" tankForce "$c" "$t" "$c/postProcessing/floorForces/0/forces.csv" 0.02 || status=1 ;;
             left)  "$SPH_CHECK" sideThrust "$c" "$t" "$c/postProcessing/leftForces/0/forces.csv" 0.03 || status=1 ;;
+            left@*:*) w=${k#left@}
+                   "$SPH_CHECK" sideThrust "$c" "$t" "$c/postProcessing/leftForces/0/forces.csv" 0.03 "${w%%:*}" "${w#*:}" || status=1 ;;
             *) echo "unknown check '$k' (tank, floor, left)"; exit 2 ;;
         esac
     done
     exit $status
 fi
-if [ "$1" = --offlineRefused ]; then
-    c=$2; t=$3
+if [ "$1" = --offlineMatch ]; then
+    c=$2
+    cat > "$c/offlineForcesDict" <<DICT
+offlineTank:  {type: forces, patches: [tank], CofR: [1, 0]}
+offlineFloor: {type: forces, patches: [tank.bottom], CofR: [1, 0]}
+offlineLeft:  {type: forces, patches: [tank.left], CofR: [0, 0]}
+DICT
     status=0
-    # Offline, the LUST wall forces do not exist: the function must be refused, not computed
-    # with DBC's formula from inert wall particles.
-    rm -rf "$c/postProcessing/offlineForces"
-    printf 'offlineForces: {type: forces, patches: [tank], CofR: [1, 0]}\n' > "$c/offlineForcesDict"
-    if "$SPH_BIN/sphPostProcess" -case "$c" -func offlineForces -dict "$c/offlineForcesDict" -time "$t" \
-        > "$c/log.sphPostProcess.offlineForces" 2>&1; then
-        echo "sphPostProcess computed forces offline for a LUST case"; status=1
-    elif ! grep -q "only at runtime" "$c/log.sphPostProcess.offlineForces" || [ -e "$c/postProcessing/offlineForces" ]; then
-        echo "offline forces refused without the expected message, or wrote files:"; cat "$c/log.sphPostProcess.offlineForces"; status=1
-    else
-        echo "offline forces refused: $(grep -m1 'only at runtime' "$c/log.sphPostProcess.offlineForces")"
-    fi
+    for f in Tank Floor Left; do
+        rm -rf "$c/postProcessing/offline$f"
+        "$SPH_BIN/sphPostProcess" -case "$c" -func offline$f -dict "$c/offlineForcesDict" > "$c/log.sphPostProcess.offline$f" 2>&1 \
+            || { tail -5 "$c/log.sphPostProcess.offline$f"; exit 1; }
+        lc=$(echo $f | tr A-Z a-z)
+        echo "offline$f against ${lc}Forces:"
+        "$SPH_CHECK" forcesMatch "$c/postProcessing/${lc}Forces/0/forces.csv" "$c/postProcessing/offline$f/0/forces.csv" 1e-9 || status=1
+    done
     exit $status
 fi
 c=$1; t=$2
