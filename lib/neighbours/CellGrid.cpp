@@ -28,18 +28,16 @@ void CellGrid<D>::setup(const Vec<D>& lo, const Vec<D>& hi, Real radius, int cel
 template <int D>
 void CellGrid<D>::sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm) {
     const std::size_t n = x.size();
-    cellIdx_.resize(n);
-#pragma omp parallel for schedule(static) if (n >= 50000)  // cheap per particle: see FluidSolver.cpp
-    for (std::size_t i = 0; i < n; ++i) cellIdx_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
-
     // Counting sort: serial, stable and O(N + cells); it costs a few percent of a force
-    // evaluation, which the pair loop dominates.
+    // evaluation, which the pair loop dominates. The cell of each particle is computed twice
+    // (count, then place) rather than kept: a few flops against 4 bytes per particle of peak
+    // memory (docs/performance.md, 3-D memory).
     std::fill(start_.begin(), start_.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) ++start_[cellIdx_[i] + 1];
+    for (std::size_t i = 0; i < n; ++i) ++start_[cellOf(x[i]) + 1];
     for (std::int64_t c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
     perm.resize(n);
     fill_.assign(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) perm[fill_[cellIdx_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) perm[fill_[cellOf(x[i])]++] = static_cast<std::uint32_t>(i);
 }
 
 template class CellGrid<2>;

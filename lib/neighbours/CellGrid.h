@@ -71,20 +71,88 @@ public:
         return any;
     }
 
+    // anyMarkedNear for every point of cell c (the stencil of a cell is that of its points).
+    bool anyMarkedAroundCell(std::int64_t c) const {
+        if (marked_.empty()) return true;
+        bool any = false;
+        const std::uint8_t* m = marked_.data();
+        int cc[D];
+        cellCoords(c, cc);
+        forEachStencilRowAt(cc, [&](std::int64_t row0, std::int64_t row1) {
+            for (std::int64_t r = row0; r <= row1; ++r) any |= m[r] != 0;
+        });
+        return any;
+    }
+
+    // The forward half of the stencil of cell c, for loops that take each pair once (Newton's
+    // third law, physics/ForceEvaluation.h): the stencil cells numbered after c. A pair of
+    // particles i < j (sorted order) closer than the radius has j either in c's own row after
+    // i, or in one of the later rows of the stencil, never before i. Writes the particle ranges
+    // [begin[r], end[r]): range 0 is c's own stencil row from the first particle of c (the
+    // caller starts it after i), the others are the full stencil rows after it (k rows in 2-D,
+    // k + k (2k + 1) in 3-D). Returns their count (at most maxForwardRanges()).
+    int maxForwardRanges() const { return 1 + k_ + (D == 3 ? k_ * (2 * k_ + 1) : 0); }
+    int forwardRanges(std::int64_t c, std::uint32_t* begin, std::uint32_t* end) const {
+        const std::uint32_t* s = start_.data();
+        const int k = k_;
+        int cc[D];
+        cellCoords(c, cc);
+        const int x0 = cc[0] - k > 0 ? cc[0] - k : 0, x1 = cc[0] + k < n_[0] ? cc[0] + k : n_[0] - 1;
+        const int y0 = cc[1] - k > 0 ? cc[1] - k : 0, y1 = cc[1] + k < n_[1] ? cc[1] + k : n_[1] - 1;
+        const std::int64_t layer = c - (c % (std::int64_t(n_[0]) * n_[1]));   // first cell of c's layer (0 in 2-D)
+        int m = 0;
+        begin[m] = s[c];
+        end[m++] = s[c - cc[0] + x1 + 1];
+        for (int y = cc[1] + 1; y <= y1; ++y) {
+            const std::int64_t row = layer + std::int64_t(y) * n_[0];
+            begin[m] = s[row + x0];
+            end[m++] = s[row + x1 + 1];
+        }
+        if constexpr (D == 3) {
+            const int z1 = cc[2] + k < n_[2] ? cc[2] + k : n_[2] - 1;
+            for (int z = cc[2] + 1; z <= z1; ++z)
+                for (int y = y0; y <= y1; ++y) {
+                    const std::int64_t row = (std::int64_t(z) * n_[1] + y) * n_[0];
+                    begin[m] = s[row + x0];
+                    end[m++] = s[row + x1 + 1];
+                }
+        } else {
+            (void)y0;
+        }
+        return m;
+    }
+
+    // Cells per layer of the last (slowest) axis: layer L holds cells [L, L + 1) * layerCells().
+    std::int64_t layerCells() const { return nCells_ / n_[D - 1]; }
+
 private:
+    void cellCoords(std::int64_t c, int* cc) const {
+        for (int a = 0; a < D; ++a) {
+            cc[a] = static_cast<int>(c % n_[a]);
+            c /= n_[a];
+        }
+    }
+
     // Calls fn(first, last) with the first and last cell index of each stencil row around x.
     template <class Fn>
     void forEachStencilRow(const Vec<D>& xi, Fn&& fn) const {
+        int cc[D];
+        for (int a = 0; a < D; ++a) cc[a] = coord(xi, a);
+        forEachStencilRowAt(cc, fn);
+    }
+    // The same around the cell with coordinates cc.
+    template <class Fn>
+    void forEachStencilRowAt(const int* cc, Fn&& fn) const {
         const int k = k_;
-        const int cx = coord(xi, 0);
+        const int cx = cc[0];
         const int x0 = cx - k > 0 ? cx - k : 0;
         const int x1 = cx + k < n_[0] ? cx + k : n_[0] - 1;
-        const int cy = coord(xi, 1);
+        const int cy = cc[1];
         const int y0 = cy - k > 0 ? cy - k : 0, y1 = cy + k < n_[1] ? cy + k : n_[1] - 1;
         if constexpr (D == 2) {
             for (int y = y0; y <= y1; ++y) fn(std::int64_t(y) * n_[0] + x0, std::int64_t(y) * n_[0] + x1);
         } else {
-            const int cz = coord(xi, 2);
+            const int cz = cc[2];
             const int z0 = cz - k > 0 ? cz - k : 0, z1 = cz + k < n_[2] ? cz + k : n_[2] - 1;
             for (int z = z0; z <= z1; ++z)
                 for (int y = y0; y <= y1; ++y) {
@@ -101,7 +169,6 @@ private:
     int n_[D] = {};
     std::int64_t nCells_ = 0;
     std::vector<std::uint32_t> start_;   // nCells + 1 offsets into the sorted order
-    std::vector<std::uint32_t> cellIdx_; // scratch: cell of each particle (old order)
     std::vector<std::uint32_t> fill_;    // scratch: next free slot of each cell
 };
 

@@ -10,6 +10,8 @@
 // The wall mode is a template policy too (boundary/WallModes.h): with LustWalls the wall
 // particles are inert and each fluid particle near a wall sums over its LUST fictitious
 // particles instead (boundary/LustFictitious.h); the DBC loop is compiled as before.
+// Each pair is evaluated once and acts on both particles (below); a viscosity policy must
+// therefore be m_j times a term antisymmetric in (i, j), as Monaghan's and the laminar one are.
 
 #include "boundary/LustFictitious.h"
 #include "boundary/WallModes.h"
@@ -44,9 +46,33 @@ struct ForceInput {
     const LustInput<D>* lust = nullptr;   // LustWalls only: the signed-distance grid and stencil
 };
 
+#if defined(__GNUC__)
+#define SPH_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define SPH_ALWAYS_INLINE
+#endif
+
 // Neighbours are processed in batches of this many (any number of neighbours works).
 inline constexpr int kBatch = 128;
 
+// Each pair is evaluated once (Newton's third law): particle i takes its neighbours j > i
+// (sorted order) from the forward half of its cell's stencil (CellGrid::forwardRanges) and
+// adds the pair's terms to both i and j; every term is antisymmetric (pressure, viscosity,
+// the diffusion policies evaluated from each side) or symmetric (continuity), so these are the
+// gather form's terms, summed in another order (round-off), for half the pair work
+// (docs/performance.md, "Against PySPH"). The scatter to j is made race-free and
+// independent of the thread count by strips of cell layers of the last axis, each k layers
+// (one search radius) thick: a pair found from strip s has j in strip s or s + 1, so the even
+// strips run concurrently, then the odd ones; each strip is one task, in a fixed order inside
+// (a domain only a few search radii tall along its last axis therefore uses few threads).
+// A particle's sums therefore always take the same terms in the same order, whatever the
+// number of threads (tests/cases threads_identical_*). Wall modes: DBC wall particles take
+// continuity from their fluid neighbours only (wall-wall pairs carry nothing); LUST walls are
+// inert, and each fluid particle adds its fictitious particles once its pair sums are complete.
+//
+// Cells are those of the sort (the stencil is centred on the cell a particle was sorted into),
+// so a particle may have moved at most half the cell skin since the sort (FluidSolver re-sorts
+// before the symplectic corrector otherwise).
 template <int D, class Kernel, class Viscosity, class Diffusion, class Walls = DbcWalls>
 void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
                     const Diffusion& diffusion, ForceResult<D>& out) {
@@ -62,6 +88,8 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     const std::uint8_t* type = P.type.data();
     const Real* p = in.p.data();
     const Real* cs = in.c.data();
+    Vec<D>* acc = out.acc.data();
+    Real* drho = out.drho.data();
     const Real support2 = kernel.support() * kernel.support();
     const Real eta2 = in.prm.eta2;
     const Real h = in.prm.h;
@@ -75,80 +103,151 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     }
     [[maybe_unused]] const TaitEquationOfState eos{in.prm.rho0, in.prm.gamma, in.prm.B, in.prm.c0};
 
-    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxMu, maxAcc2, maxC)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec<D> xi = x[i];
-        const Vec<D> vi = v[i];
-        const Real rhoi = rho[i];
-        const Real pi = p[i];
-        const Real ci = cs[i];
-        const bool iFluid = type[i] == fluid;
-        // a dry DBC wall particle, or any wall particle under LUST: nothing to do
-        if (!iFluid && (inertWalls || !in.grid.anyMarkedNear(xi))) {
-            out.acc[i] = Vec<D>::zero();
-            out.drho[i] = 0;
-            if constexpr (inertWalls) lust.wallAcc[i] = Vec<D>::zero();
-            maxC = std::max(maxC, ci);
-            continue;
-        }
-        Vec<D> acc = Vec<D>::zero();
-        Real drho = 0;
-        Real muI = 0;
+    const CellGrid<D>& grid = in.grid;
+    constexpr int kMaxRanges = 64;
+    if (grid.maxForwardRanges() > kMaxRanges) throw std::logic_error("evaluateForces: too many cells per search radius");
+    const std::uint32_t* cellStart = grid.cellStart().data();
+    const int k = grid.cellsPerRadius();
+    const int layers = grid.cellsPerAxis()[D - 1];
+    const std::int64_t layerCells = grid.layerCells();
+    const int strips = (layers + k - 1) / k;
+    auto firstCell = [&](int s) { return std::int64_t(std::min(s * k, layers)) * layerCells; };
+    const Real selfR2 = Real(1e-18) * support2;  // exactly coincident particles carry no gradient
 
-        // Two passes per particle: a branch-free scan of the candidate ranges compacts the
-        // neighbours inside the support into a small batch (no unpredictable branch per
-        // candidate), then the interactions run over the batch, in the same order.
+    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
+
+    // The pairs of strip s: every particle of its cells with its forward neighbours.
+    auto pairsOfStrip = [&](int s) {
+        std::uint32_t rb[kMaxRanges], re[kMaxRanges];
         std::uint32_t batch[kBatch];
         Real batchR2[kBatch];
-        int nb = 0;
-        auto interact = [&]() {
-            for (int q = 0; q < nb; ++q) {
-                const std::uint32_t j = batch[q];
-                const Real r2 = batchR2[q];
-                const bool jFluid = type[j] == fluid;
-                const Vec<D> xij = xi - x[j];
-                const Real r = std::sqrt(r2);
-                const Real F = kernel.F(r);
-                const Vec<D> vij = vi - v[j];
-                const Real vDotX = dot(vij, xij);
-                const Real mj = m[j];
-                drho += mj * vDotX * F;
-                if (!iFluid) continue;  // DBC wall: continuity only
-
-                PairContext<D> c{xij, vij, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rho[j], ci, cs[j], mj};
-                acc -= (mj * (pi + p[j]) / (rhoi * rho[j]) * F) * xij;
-                visc.addAcceleration(c, acc);
-                if (jFluid) drho += diffusion.rate(c, g);
-                const Real mu = std::fabs(h * vDotX * c.invR2Eta2);
-                muI = std::max(muI, mu);
+        Real muS = 0;
+        const std::int64_t c1 = firstCell(s + 1);
+        for (std::int64_t c = firstCell(s); c < c1; ++c) {
+            const std::uint32_t b = cellStart[c], e = cellStart[c + 1];
+            if (b == e) continue;
+            const int nr = grid.forwardRanges(c, rb, re);
+            // a DBC wall particle with no fluid cell around it has no pair (its density cannot
+            // change); under LUST no wall particle is in the pair loop
+            const bool wetCell = inertWalls || grid.anyMarkedAroundCell(c);
+            for (std::uint32_t i = b; i < e; ++i) {
+                const bool iFluid = type[i] == fluid;
+                if (!iFluid && (inertWalls || !wetCell)) continue;
+                const Vec<D> xi = x[i];
+                const Vec<D> vi = v[i];
+                const Real rhoi = rho[i];
+                const Real pi = p[i];
+                const Real ci = cs[i];
+                const Real mi = m[i];
+                Vec<D> accI = Vec<D>::zero();
+                Real drhoI = 0;
+                Real muI = 0;
+                int nb = 0;
+                // Two passes: a branch-free scan of the candidate ranges compacts the neighbours
+                // inside the support into a small batch (no unpredictable branch per candidate),
+                // then the interactions run over the batch, in the same order.
+                // (inlined: as a call, the accumulators of i would live in memory)
+                auto interact = [&]() SPH_ALWAYS_INLINE {
+                    for (int q = 0; q < nb; ++q) {
+                        const std::uint32_t j = batch[q];
+                        const Real r2 = batchR2[q];
+                        const bool jFluid = type[j] == fluid;
+                        const Vec<D> xij = xi - x[j];
+                        const Vec<D> vij = vi - v[j];
+                        const Real F = kernel.F(std::sqrt(r2));
+                        const Real vDotX = dot(vij, xij);
+                        const Real mj = m[j], rhoj = rho[j], pj = p[j], cj = cs[j];
+                        const Real cont = vDotX * F;
+                        drhoI += mj * cont;
+                        drho[j] += mi * cont;
+                        const Real invR2Eta2 = 1 / (r2 + eta2);
+                        // The pair's acceleration per unit mass of the partner, once: pressure and
+                        // viscosity are m_j times a term antisymmetric in (i, j) (the viscosity
+                        // policy is called with m_j = 1), so i gains m_j a and j loses m_i a.
+                        const PairContext<D> c{xij, vij, r2, invR2Eta2, F, vDotX, rhoi, rhoj, ci, cj, Real(1)};
+                        Vec<D> a = (-((pi + pj) / (rhoi * rhoj) * F)) * xij;
+                        visc.addAcceleration(c, a);
+                        if (iFluid) accI += mj * a;
+                        if (jFluid) acc[j] -= mi * a;
+                        if (iFluid && jFluid) {   // density diffusion: fluid pairs only, from each side
+                            drhoI += diffusion.rate(PairContext<D>{xij, vij, r2, invR2Eta2, F, vDotX, rhoi, rhoj, ci, cj, mj}, g);
+                            drho[j] += diffusion.rate(PairContext<D>{-xij, -vij, r2, invR2Eta2, F, vDotX, rhoj, rhoi, cj, ci, mi}, g);
+                        }
+                        muI = std::max(muI, std::fabs(h * vDotX * invR2Eta2));
+                    }
+                    nb = 0;
+                };
+                for (int r = 0; r < nr; ++r) {
+                    const std::uint32_t jb = r == 0 ? i + 1 : rb[r];
+                    for (std::uint32_t j = jb; j < re[r]; ++j) {
+                        const Real r2 = norm2(xi - x[j]);
+                        batch[nb] = j;
+                        batchR2[nb] = r2;
+                        // DBC: wall-wall pairs carry nothing; LUST: no wall particle is a neighbour
+                        nb += (r2 < support2) & (r2 > selfR2) & ((iFluid & !inertWalls) | (type[j] == fluid));
+                        if (nb == kBatch) interact();
+                    }
+                }
+                interact();
+                acc[i] += accI;
+                drho[i] += drhoI;
+                muS = std::max(muS, muI);
             }
-            nb = 0;
-        };
-        const Real selfR2 = Real(1e-18) * support2;  // i itself (and exactly coincident particles)
-        in.grid.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t e) {
-            for (std::uint32_t j = b; j < e; ++j) {
-                const Real r2 = norm2(xi - x[j]);
-                batch[nb] = j;
-                batchR2[nb] = r2;
-                // wall-wall pairs carry nothing in DBC: a wall particle keeps fluid neighbours only;
-                // under LUST no wall particle is a neighbour
-                nb += (r2 < support2) & (r2 > selfR2) & ((iFluid & !inertWalls) | (type[j] == fluid));
-                if (nb == kBatch) interact();
-            }
-        });
-        interact();
-        if constexpr (inertWalls)
-            addLustFictitious<D>(lust, i, kernel, visc, eos, eta2, h, xi, vi, rhoi, pi, ci, acc, drho, muI);
-
-        if (iFluid) {
-            acc += g;
-            maxAcc2 = std::max(maxAcc2, norm2(acc));
         }
-        maxMu = std::max(maxMu, muI);
-        maxC = std::max(maxC, ci);
-        out.acc[i] = acc;
-        out.drho[i] = drho;
+        return muS;
+    };
+
+    // A particle's sums are complete once its strip and the one before have run: then the
+    // per-particle terms (LUST's fictitious particles, gravity) and the time-step maxima.
+    auto finishStrip = [&](int s, Real& mu, Real& acc2, Real& cmax) {
+        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        for (std::uint32_t i = b; i < e; ++i) {
+            cmax = std::max(cmax, cs[i]);
+            if (type[i] != fluid) {
+                acc[i] = Vec<D>::zero();   // walls are not integrated
+                if constexpr (inertWalls) lust.wallAcc[i] = Vec<D>::zero();
+                continue;
+            }
+            Vec<D> a = acc[i];
+            if constexpr (inertWalls) {
+                Real dr = drho[i], muI = 0;
+                addLustFictitious<D>(lust, i, kernel, visc, eos, eta2, h, x[i], v[i], rho[i], p[i], cs[i], a, dr, muI);
+                drho[i] = dr;
+                mu = std::max(mu, muI);
+            }
+            a += g;
+            acc2 = std::max(acc2, norm2(a));
+            acc[i] = a;
+        }
+    };
+    auto zeroStrip = [&](int s) {
+        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        for (std::uint32_t i = b; i < e; ++i) {
+            acc[i] = Vec<D>::zero();
+            drho[i] = 0;
+        }
+    };
+
+#pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
+    {
+        // even strips (each clears itself and the next one first: nobody else writes there now)
+#pragma omp for schedule(dynamic, 1)
+        for (int q = 0; q < (strips + 1) / 2; ++q) {
+            const int s = 2 * q;
+            zeroStrip(s);
+            if (s + 1 < strips) zeroStrip(s + 1);
+            maxMu = std::max(maxMu, pairsOfStrip(s));
+        }
+        // odd strips t, each finishing t and t + 1 (t = -1 finishes strip 0)
+#pragma omp for schedule(dynamic, 1)
+        for (int q = 0; q <= strips / 2; ++q) {
+            const int t = 2 * q - 1;
+            if (t >= 0) {
+                maxMu = std::max(maxMu, pairsOfStrip(t));
+                finishStrip(t, maxMu, maxAcc2, maxC);
+            }
+            if (t + 1 < strips) finishStrip(t + 1, maxMu, maxAcc2, maxC);
+        }
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

@@ -26,6 +26,9 @@
 #               the far wall; PySPH's own default tf 2.5 segfaults near t = 0.94 s)
 #   REPEAT      runs of each code, alternating PySPH and sphFoam (default 3); the minimum
 #               of each is compared, which is what survives other work on a shared machine
+#   SCHEMES     sphFoam's timeScheme(s), each run after every PySPH run (default
+#               "symplectic verlet"). PySPH's PECIntegrator evaluates the forces once per step,
+#               as Verlet does: verlet is the like-for-like pairing, symplectic the default scheme
 #   KEEP=1      keep the temporary directory (logs, PySPH output folder, case)
 #   STRICT=1    exit 1 when the target ratio (>= 5) is not met
 #
@@ -40,6 +43,7 @@ BIN=${BIN:-$root/build/bin}
 THREADS=${THREADS:-2}
 TF=${TF:-0.6}
 REPEAT=${REPEAT:-3}
+SCHEMES=${SCHEMES:-symplectic verlet}
 DX=0.03                       # the case's dp; PySPH's example is only consistent at its default
                               # dx 0.03 (its particle mass and h stay those of dx 0.03)
 caseSrc=$here/cases/damBreak2D_pysph
@@ -100,8 +104,8 @@ runPySPH() {
 # ---------------------------------------------------------------- (b) sphFoam
 # runSphFoam N: one sphFoam run on a fresh copy of the pre-processed case; sets sfTotal.
 runSphFoam() {
-    local case=$work/run.$1/damBreak2D_pysph log=$work/log.sphFoam.$1 t0 t1 status
-    mkdir -p "$work/run.$1" && cp -r "$prepared" "$case" || die "cannot copy the case"
+    local case=$work/run.$1.$2/damBreak2D_pysph log=$work/log.sphFoam.$1.$2 t0 t1 status
+    mkdir -p "$work/run.$1.$2" && cp -r "$prepared.$2" "$case" || die "cannot copy the case"
     t0=$(now)
     OMP_NUM_THREADS=$THREADS "$BIN/sphFoam" -case "$case" > "$log" 2>&1
     status=$?
@@ -110,7 +114,7 @@ runSphFoam() {
         tail -n 5 "$log" >&2
         die "sphFoam failed (exit $status), log above ($log)"
     fi
-    [ "${KEEP:-0}" = 1 ] || rm -rf "$work/run.$1"
+    [ "${KEEP:-0}" = 1 ] || rm -rf "$work/run.$1.$2"
     local wall rate
     wall=$(elapsed "$t0" "$t1")
     sfTotal=$(awk '/Timing breakdown/ { f = 1 } f && $1 == "total" { print $2; exit }' "$log")
@@ -119,7 +123,7 @@ runSphFoam() {
         say "    (no 'total' in sphFoam's Timing breakdown: using the command's wall time)"
         sfTotal=$wall
     fi
-    say "    run $1: solver total $sfTotal s, ${rate:-?} (command $wall s)"
+    say "    run $1, $2: solver total $sfTotal s, ${rate:-?} (command $wall s)"
 }
 
 haveSphFoam=1
@@ -134,9 +138,15 @@ else
            -e "s/^threads:.*/threads: $THREADS/" "$prepared/system/controlDict"
     OMP_NUM_THREADS=$THREADS "$BIN/sphPreProcess" -case "$prepared" > "$work/log.sphPreProcess" 2>&1 \
         || { tail -n 5 "$work/log.sphPreProcess" >&2; die "sphPreProcess failed, log above"; }
+    for scheme in $SCHEMES; do
+        case $scheme in symplectic|verlet) ;; *) die "SCHEMES: unknown timeScheme '$scheme'" ;; esac
+        cp -r "$prepared" "$prepared.$scheme" || die "cannot copy the case"
+        sed -i "s/^timeScheme:.*/timeScheme: $scheme/" "$prepared.$scheme/system/sphSchemes"
+    done
 fi
 
-pyTimes=() sfTimes=()
+pyTimes=()
+declare -A sfTimes=()
 for ((r = 1; r <= REPEAT; ++r)); do
     say ""
     say "(a) PySPH dam_break_2d --openmp --dx $DX --tf $TF --disable-output"
@@ -148,8 +158,10 @@ for ((r = 1; r <= REPEAT; ++r)); do
         continue
     fi
     [ "$r" = 1 ] && say "    particles        $(awk '$1 == "total" && NF == 2 { print $2; exit }' "$work/log.sphPreProcess") (log.sphPreProcess)"
-    runSphFoam "$r"
-    sfTimes+=("$sfTotal")
+    for scheme in $SCHEMES; do
+        runSphFoam "$r" "$scheme"
+        sfTimes[$scheme]="${sfTimes[$scheme]:-} $sfTotal"
+    done
 done
 
 # ---------------------------------------------------------------- (c) ratio
@@ -161,11 +173,16 @@ if [ $haveSphFoam = 0 ]; then
     say "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
     exit 0
 fi
-sfBest=$(minOf "${sfTimes[@]}")
-ratio=$(awk -v a="$pyBest" -v b="$sfBest" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "inf" }')
-met=$(awk -v r="$ratio" -v t="$target" 'BEGIN { print (r == "inf" || r + 0 >= t) ? "met" : "NOT met" }')
-say "sphFoam total    $sfBest s  (min of: ${sfTimes[*]})"
-say "ratio PySPH / sphFoam = $ratio  (target >= $target: $met)"
+allMet=1
+for scheme in $SCHEMES; do
+    # shellcheck disable=SC2086  # the list of times is meant to split
+    sfBest=$(minOf ${sfTimes[$scheme]})
+    ratio=$(awk -v a="$pyBest" -v b="$sfBest" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "inf" }')
+    met=$(awk -v r="$ratio" -v t="$target" 'BEGIN { print (r == "inf" || r + 0 >= t) ? "met" : "NOT met" }')
+    [ "$met" = met ] || allMet=0
+    say "sphFoam total, $scheme   $sfBest s  (min of:${sfTimes[$scheme]})"
+    say "ratio PySPH / sphFoam ($scheme) = $ratio  (target >= $target: $met)"
+done
 say "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
-if [ "${STRICT:-0}" = 1 ] && [ "$met" != met ]; then exit 1; fi
+if [ "${STRICT:-0}" = 1 ] && [ "$allMet" != 1 ]; then exit 1; fi
 exit 0

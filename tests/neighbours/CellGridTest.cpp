@@ -52,6 +52,54 @@ void checkAgainstBruteForce(int n, double support, unsigned seed, int cellsPerRa
     EXPECT_GT(pairsBrute, std::size_t(n));  // the test is not vacuous: there are neighbours
 }
 
+// The forward half stencil (CellGrid::forwardRanges, the symmetric pair loop of
+// physics/ForceEvaluation.h) holds every pair i < j closer than the radius exactly once, taken
+// from i's own cell, and no j <= i.
+template <int D>
+void checkForwardRanges(int n, double support, unsigned seed, int cellsPerRadius) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) {
+        lo[k] = -0.2;
+        hi[k] = 0.7 + 0.1 * k;
+    }
+    std::vector<Vec<D>> x(n);
+    for (auto& p : x)
+        for (int k = 0; k < D; ++k) p[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
+    CellGrid<D> grid;
+    grid.setup(lo, hi, support, cellsPerRadius);
+    std::vector<std::uint32_t> perm;
+    grid.sort(x, perm);
+    std::vector<Vec<D>> xs(n);
+    for (int i = 0; i < n; ++i) xs[i] = x[perm[i]];
+    std::vector<std::uint32_t> b(grid.maxForwardRanges()), e(grid.maxForwardRanges());
+    std::size_t pairs = 0;
+    for (std::int64_t c = 0; c < grid.cellCount(); ++c) {
+        const int nr = grid.forwardRanges(c, b.data(), e.data());
+        ASSERT_LE(nr, grid.maxForwardRanges());
+        for (std::uint32_t i = grid.cellStart()[c]; i < grid.cellStart()[c + 1]; ++i) {
+            std::multiset<int> found;
+            for (int r = 0; r < nr; ++r)
+                for (std::uint32_t j = r == 0 ? i + 1 : b[r]; j < e[r]; ++j) {
+                    ASSERT_GT(j, i);
+                    if (norm2(xs[i] - xs[j]) < support * support) found.insert(int(j));
+                }
+            std::multiset<int> brute;
+            for (int j = int(i) + 1; j < n; ++j)
+                if (norm2(xs[i] - xs[j]) < support * support) brute.insert(j);
+            ASSERT_EQ(found, brute) << "particle " << i;
+            pairs += found.size();
+        }
+    }
+    EXPECT_GT(pairs, std::size_t(n) / 2);  // not vacuous
+}
+
+TEST(CellGrid, ForwardRangesHoldEachPairOnce2D) { checkForwardRanges<2>(3000, 0.05, 5, 1); }
+TEST(CellGrid, ForwardRangesHoldEachPairOnceHalfCells2D) { checkForwardRanges<2>(3000, 0.05, 6, 2); }
+TEST(CellGrid, ForwardRangesHoldEachPairOnce3D) { checkForwardRanges<3>(4000, 0.09, 7, 1); }
+TEST(CellGrid, ForwardRangesHoldEachPairOnceHalfCells3D) { checkForwardRanges<3>(4000, 0.09, 8, 2); }
+
 TEST(CellGrid, MatchesBruteForce2D) { checkAgainstBruteForce<2>(3000, 0.05, 1); }
 TEST(CellGrid, MatchesBruteForce3D) { checkAgainstBruteForce<3>(4000, 0.09, 2); }
 TEST(CellGrid, MatchesBruteForceHalfCells2D) { checkAgainstBruteForce<2>(3000, 0.05, 3, 2); }
