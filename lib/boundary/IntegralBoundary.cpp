@@ -3,10 +3,16 @@
 
 #include "boundary/IntegralGamma.h"
 #include "boundary/IntegralSegmentClosedForm.h"
+#include "boundary/IntegralTriangleClosedForm.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <stdexcept>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace sph {
 
@@ -40,12 +46,59 @@ IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<
         for (int k = 0; k < D; ++k) r = std::max(r, norm(e_.vertices[s][k] - e_.centre[s]));
         elemRadius_[s] = r;
     }
+    if constexpr (D == 3) {
+        // Shared edges: the same two vertices (exact coordinates: the element generators give
+        // neighbours identical corners) in opposite order, on elements in the same plane
+        // (normals and offsets equal to 1e-12: the contributions then agree to round-off).
+        edgeId_.assign(3 * e_.size(), noEdge);
+        std::map<std::array<Real, 6>, std::uint32_t> open;
+        for (std::size_t s = 0; s < e_.size(); ++s)
+            for (int k = 0; k < 3; ++k) {
+                const Vec3 a = e_.vertices[s][k], b = e_.vertices[s][(k + 1) % 3];
+                const auto it = open.find({b[0], b[1], b[2], a[0], a[1], a[2]});
+                if (it != open.end()) {
+                    const std::size_t o = it->second / 3;
+                    const Real scale = elemRadius_[s] + elemRadius_[o];
+                    if (dot(e_.normal[s], e_.normal[o]) > 1 - Real(1e-12) &&
+                        std::fabs(dot(e_.normal[s], e_.centre[o] - e_.centre[s])) <= Real(1e-12) * scale) {
+                        edgeId_[3 * s + k] = edgeId_[it->second] = std::uint32_t(nSharedEdges_++);
+                        open.erase(it);
+                        continue;
+                    }
+                }
+                open.emplace(std::array<Real, 6>{a[0], a[1], a[2], b[0], b[1], b[2]}, std::uint32_t(3 * s + k));
+            }
+    } else {
+        // 2-D: end points shared by collinear neighbours (b of one segment = a of the next,
+        // same line to 1e-12): F at the point (IntegralSegmentClosedForm.h) is computed once.
+        edgeId_.assign(2 * e_.size(), noEdge);
+        std::map<std::array<Real, 2>, std::uint32_t> open;   // end point b -> slot 2 s + 1
+        for (std::size_t s = 0; s < e_.size(); ++s) open.emplace(std::array<Real, 2>{e_.vertices[s][1][0], e_.vertices[s][1][1]}, std::uint32_t(2 * s + 1));
+        for (std::size_t s = 0; s < e_.size(); ++s) {
+            const Vec2 a = e_.vertices[s][0];
+            const auto it = open.find({a[0], a[1]});
+            if (it == open.end()) continue;
+            const std::size_t o = it->second / 2;
+            const Real scale = elemRadius_[s] + elemRadius_[o];
+            if (o != s && dot(e_.normal[s], e_.normal[o]) > 1 - Real(1e-12) &&
+                std::fabs(dot(e_.normal[s], e_.centre[o] - e_.centre[s])) <= Real(1e-12) * scale) {
+                edgeId_[2 * s] = edgeId_[it->second] = std::uint32_t(nSharedEdges_++);
+                open.erase(it);
+            }
+        }
+    }
+#ifdef _OPENMP
+    edgeCache_.resize(std::size_t(omp_get_max_threads()));
+#else
+    edgeCache_.resize(1);
+#endif
 }
 
 template <int D>
 void IntegralBoundary<D>::setKernel(const IntegralKernel<D>& K) {
     K_ = K;
     if constexpr (D == 2) nCoef_ = integral::kernelCoefficientCount(K_);
+    else triCounts_ = integral::triangleCounts(K_);
     // Element grid: cells one (support + largest element radius) wide, so that every element
     // with a point inside the support of x has its centre in the 3^D cells around x.
     Real rMax = 0;
@@ -115,8 +168,30 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     acc_.resize(n);
     std::size_t nearWall = 0, pairs = 0, repelled = 0;
     safetyStrength_ = prm.c0 * prm.c0 / (4 * safetyDistance_);   // c0^2 / dp
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : nearWall, pairs, repelled)
+    for (auto& c : edgeCache_)
+            if (c.tag.size() != nSharedEdges_) {
+                c.tag.assign(nSharedEdges_, 0);
+                c.w.assign(nSharedEdges_, 0);
+                c.c.assign(nSharedEdges_, 0);
+            }
+    std::size_t reused = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : nearWall, pairs, repelled, reused)
     for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t* cTag = nullptr;
+        Real *cW = nullptr, *cC = nullptr;
+        std::uint64_t tag = 0;
+        {
+#ifdef _OPENMP
+            EdgeCache& cache = edgeCache_[std::size_t(omp_get_thread_num())];
+#else
+            EdgeCache& cache = edgeCache_[0];
+#endif
+            cTag = cache.tag.data();
+            cW = cache.w.data();
+            cC = cache.c.data();
+            tag = ++cache.next;
+        }
+        (void)cTag, (void)cW, (void)cC, (void)tag;
         gamma_[i] = 1;
         div_[i] = 0;
         gradGamma_[i] = Vec<D>::zero();
@@ -143,11 +218,63 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                 const std::uint32_t s = eOrder_[k];
                 if (norm(xi - e_.centre[s]) - elemRadius_[s] >= K_.R) continue;
                 const Vec<D>* v = e_.vertices[s].data();
-                // 2-D: int_s W dS in closed form (IntegralSegmentClosedForm.h); 3-D: eq. I-8
+                // int_s W dS (eq. I-8) and c_s (eq. I-4) in closed form: 2-D
+                // IntegralSegmentClosedForm.h, 3-D IntegralTriangleClosedForm.h (both at once).
                 Vec<D> ggs;
-                if constexpr (D == 2) ggs = e_.normal[s] * wIntegralSegmentClosed(K_, nCoef_, xi, v[0], v[1], e_.normal[s]);
-                else ggs = gradGammaElement<D>(K_, xi, v, e_.normal[s]);
-                if (exact) defect += gammaDefectElement<D>(K_, xi, v, e_.normal[s]);
+                if constexpr (D == 2) {
+                    // F(t_b) - F(t_a); an end point shared with a collinear neighbour already
+                    // done for this particle takes its F from the cache (the same value).
+                    const Vec2 nS = e_.normal[s];
+                    const Real ad = std::fabs(dot(xi - v[0], nS));
+                    Real wInt = 0;
+                    if (ad < K_.R) {
+                        const Real T = std::sqrt(K_.R * K_.R - ad * ad);
+                        const Vec2 tS{-nS[1], nS[0]};   // unit direction a -> b
+                        Real F[2];
+                        for (int k = 0; k < 2; ++k) {
+                            const std::uint32_t id = edgeId_[2 * s + k];
+                            if (id != noEdge && cTag[id] == tag) {
+                                F[k] = cW[id];
+                                ++reused;
+                            } else {
+                                F[k] = segmentCumulative(K_, nCoef_, ad, T, dot(v[k] - xi, tS));
+                                if (id != noEdge) {
+                                    cTag[id] = tag;
+                                    cW[id] = F[k];
+                                }
+                            }
+                        }
+                        wInt = F[1] - F[0];
+                    }
+                    ggs = nS * wInt;
+                    if (exact) defect += gammaDefectElement<D>(K_, xi, v, e_.normal[s]);
+                } else {
+                    // Edge by edge; an edge shared with a coplanar element already done for
+                    // this particle is that element's value negated.
+                    const TriangleView f = triangleView(K_, triCounts_, xi, v[0], e_.normal[s], exact);
+                    Real wInt = 0, sumC = 0;
+                    if (f.inReach)
+                        for (int k = 0; k < 3; ++k) {
+                            const std::uint32_t id = edgeId_[3 * s + k];
+                            Real pw, pc;
+                            if (id != noEdge && cTag[id] == tag) {
+                                pw = -cW[id];
+                                pc = -cC[id];
+                                ++reused;
+                            } else {
+                                edgeIntegralsClosed(K_, triCounts_, f, v[k], v[(k + 1) % 3], e_.normal[s], pw, pc);
+                                if (id != noEdge) {
+                                    cTag[id] = tag;
+                                    cW[id] = pw;
+                                    cC[id] = pc;
+                                }
+                            }
+                            wInt += pw;
+                            sumC += pc;
+                        }
+                    ggs = e_.normal[s] * wInt;
+                    if (exact && f.inReach) defect += triangleDefect(K_, f, sumC);
+                }
                 gg += ggs;
                 const Real rs = rhoS_[s];
                 S += ggs * (rs * (pri + pS_[s] / (rs * rs)));
@@ -185,6 +312,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     nearWall_ = nearWall;
     pairs_ = pairs;
     repelled_ += repelled;
+    sharedReused_ = reused;
     pOverRho2_.resize(n);
     volume_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {

@@ -18,13 +18,16 @@
 //      along the particle's path, Ferrand et al.'s d gamma/dt = grad gamma . v integrated with
 //      the trapezoidal rule over the displacement since the last evaluation:
 //          gamma_i += 0.5 (grad gamma_i^old + grad gamma_i^new) . (x_i^new - x_i^old)
-//      (anchorEvery = 1: exact every evaluation, the 2-D default, 0.5 us per pair; in 3-D a pair
-//      costs 7.5 us for gamma and grad gamma together, so gamma is anchored every 20 evaluations).
+//      (anchorEvery = 1: exact every evaluation; sphFoam anchors every 10 evaluations in 2-D and
+//      every 20 in 3-D). In 3-D both per-triangle integrals are in closed form
+//      (IntegralTriangleClosedForm.h), edge by edge, and an edge shared by two coplanar
+//      elements is evaluated once per particle (its value negated for the second element).
 // gamma and the transport state are kept by particle id: the cell sort reorders particles
 // without telling the boundary.
 
 #include "boundary/IntegralElements.h"
 #include "boundary/IntegralKernel.h"
+#include "boundary/IntegralTriangleClosedForm.h"
 #include "core/ParticleSet.h"
 #include "neighbours/CellGrid.h"
 #include "physics/PhysicsParameters.h"
@@ -78,15 +81,32 @@ public:
     const std::vector<Real>& elementPressure() const { return pS_; }
     std::size_t nearWallCount() const { return nearWall_; }   // fluid particles with elements in reach
     std::size_t pairCount() const { return pairs_; }          // (particle, element) pairs evaluated
+    std::size_t sharedEdgeCount() const { return nSharedEdges_; }   // 3-D: edges of two coplanar elements
+    std::size_t sharedReuseCount() const { return sharedReused_; }  // edge values reused, last update
 
 private:
     BoundaryElementSet<D> e_;
     Vec<D> lo_, hi_;
     IntegralKernel<D> K_{};
     int nCoef_ = integral::kMaxCoef;         // 2-D closed form: coefficients of W in use
+    integral::TriangleCounts triCounts_{};   // 3-D closed form: coefficients of P and Q in use
     std::vector<Real> elemRadius_;           // largest corner distance from the centre
     CellGrid<D> egrid_;                      // over the element centres
     std::vector<std::uint32_t> eOrder_;      // element index of each sorted slot
+    // 3-D: edges shared by two coplanar elements (the other element traverses them the other
+    // way): edgeId_[3 s + k] numbers edge k of element s (noEdge: not shared). An edge's
+    // contribution is computed once per particle and negated for the second element
+    // (IntegralTriangleClosedForm.h); per-thread caches keyed by a per-particle tag.
+    static constexpr std::uint32_t noEdge = 0xffffffffu;
+    std::vector<std::uint32_t> edgeId_;
+    std::size_t nSharedEdges_ = 0;
+    struct EdgeCache {
+        std::vector<std::uint64_t> tag;
+        std::vector<Real> w, c;
+        std::uint64_t next = 0;
+    };
+    std::vector<EdgeCache> edgeCache_;
+    std::size_t sharedReused_ = 0;
     int anchorEvery_ = 1;
     std::int64_t evaluations_ = 0;
 

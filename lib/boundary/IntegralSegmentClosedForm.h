@@ -84,4 +84,40 @@ SPH_HOST_DEVICE inline Real wIntegralSegmentClosed(const IntegralKernel<2>& K, i
     return sum * K.h;
 }
 
+// The same integral as a difference of one function of the end points: along the line of the
+// segment (unit direction t, foot of x at t = 0, distance |d|),
+//   F(t) = int_0^t W(sqrt(d^2 + s^2)) ds   with t clipped to the support [-T, T], T^2 = R^2 - d^2,
+// taken piece by piece from 0 (F is odd), so int_s W dS = F(t_b) - F(t_a). Collinear
+// neighbouring segments share an end point and so its F: the solver's boundary pass computes
+// it once per particle (boundary/IntegralBoundary.cpp). ad = |d| < R, T as above.
+SPH_HOST_DEVICE inline Real segmentCumulative(const IntegralKernel<2>& K, int nc, Real ad, Real T, Real t) {
+    const Real tc = t < -T ? -T : (t > T ? T : t);
+    const Real ta = std::fabs(tc);
+    const Real dq = ad * K.invH, d2 = ad * ad;
+    Real sum = 0, lo = 0;
+    for (int k = 1; k < K.nPieces; ++k) {
+        const Real rk = K.knot[k] * K.h;
+        if (rk <= ad) continue;
+        const Real tk = std::sqrt(rk * rk - d2);
+        if (tk >= ta) break;
+        const Real tm = Real(0.5) * (lo + tk);
+        const Real* c = K.w[K.piece(std::sqrt(d2 + tm * tm) * K.invH)];
+        sum += integral::segmentPrimitive(c, nc, dq, tk * K.invH) - integral::segmentPrimitive(c, nc, dq, lo * K.invH);
+        lo = tk;
+    }
+    const Real tm = Real(0.5) * (lo + ta);
+    const Real* c = K.w[K.piece(std::sqrt(d2 + tm * tm) * K.invH)];
+    sum += integral::segmentPrimitive(c, nc, dq, ta * K.invH) - (lo > 0 ? integral::segmentPrimitive(c, nc, dq, lo * K.invH) : 0);
+    return (tc < 0 ? -sum : sum) * K.h;
+}
+
+SPH_HOST_DEVICE inline Real wIntegralSegmentByEnds(const IntegralKernel<2>& K, int nc, const Vec2& x, const Vec2& a,
+                                                   const Vec2& b, const Vec2& n) {
+    const Real ad = std::fabs(dot(x - a, n));
+    if (ad >= K.R) return 0;
+    const Real T = std::sqrt(K.R * K.R - ad * ad);
+    const Vec2 t{-n[1], n[0]};   // unit direction a -> b (n is its right-hand normal)
+    return segmentCumulative(K, nc, ad, T, dot(b - x, t)) - segmentCumulative(K, nc, ad, T, dot(a - x, t));
+}
+
 } // namespace sph

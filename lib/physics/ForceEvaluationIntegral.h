@@ -18,10 +18,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace sph {
 
+// Each pair is evaluated once and acts on both particles, with the strip scheme of the DBC loop
+// (physics/ForceEvaluation.h, evaluateForces: forward half-stencil, even strips then odd strips,
+// so the sums are race-free and independent of the thread count): the pressure and viscosity
+// terms are m_j times a term antisymmetric in (i, j), the continuity term V_j v_ij.grad W_ij
+// is symmetric up to the partner's volume, and the diffusion policies are evaluated from each
+// side. The raw sums drho_i = rho_i sum_j V_j v_ij.grad W_ij + diffusion_i and acc_i are
+// completed per particle once its strip and the one before have run: (acc_i + S_i)/gamma_i + g
+// and (drho_i - rho_i T_i)/gamma_i. (The gather form of this loop, one pass per particle over
+// all its neighbours, cost 46 % of a 2-D dam break step: docs/performance.md.)
 template <int D, class Kernel, class Viscosity, class Diffusion>
 void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wall, const Kernel& kernel,
                             const Viscosity& visc, const Diffusion& diffusion, ForceResult<D>& out) {
@@ -41,68 +51,138 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     const Real* sDiv = wall.surfaceDiv;
     const Real* pr2 = wall.pOverRho2;
     const Real* vol = wall.volume;
+    Vec<D>* acc = out.acc.data();
+    Real* drho = out.drho.data();
     const Real support2 = kernel.support() * kernel.support();
     const Real eta2 = in.prm.eta2;
     const Real h = in.prm.h;
     const Vec<D> g = in.prm.gravity;
     constexpr std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::fluid);
 
-    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxMu, maxAcc2, maxC)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Real ci = cs[i];
-        maxC = std::max(maxC, ci);
-        if (type[i] != fluid) {   // inert wall particle
-            out.acc[i] = Vec<D>::zero();
-            out.drho[i] = 0;
-            continue;
-        }
-        const Vec<D> xi = x[i];
-        const Vec<D> vi = v[i];
-        const Real rhoi = rho[i];
-        const Real pri = pr2[i];
-        Vec<D> acc = Vec<D>::zero();
-        Real div = 0, diff = 0, muI = 0;
+    const CellGrid<D>& grid = in.grid;
+    constexpr int kMaxRanges = 64;
+    if (grid.maxForwardRanges() > kMaxRanges)
+        throw std::logic_error("evaluateForcesIntegral: too many cells per search radius");
+    const std::uint32_t* cellStart = grid.cellStart().data();
+    const int k = grid.cellsPerRadius();
+    const int layers = grid.cellsPerAxis()[D - 1];
+    const std::int64_t layerCells = grid.layerCells();
+    const int strips = (layers + k - 1) / k;
+    auto firstCell = [&](int s) { return std::int64_t(std::min(s * k, layers)) * layerCells; };
+    const Real selfR2 = Real(1e-18) * support2;   // exactly coincident particles carry no gradient
 
+    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
+
+    // The pairs of strip s: every fluid particle of its cells with its forward fluid neighbours.
+    auto pairsOfStrip = [&](int s) {
+        std::uint32_t rb[kMaxRanges], re[kMaxRanges];
         std::uint32_t batch[kBatch];
         Real batchR2[kBatch];
-        int nb = 0;
-        auto interact = [&]() {
-            for (int q = 0; q < nb; ++q) {
-                const std::uint32_t j = batch[q];
-                const Real r2 = batchR2[q];
-                const Vec<D> xij = xi - x[j];
-                const Real F = kernel.F(std::sqrt(r2));
-                const Vec<D> vij = vi - v[j];
-                const Real vDotX = dot(vij, xij);
-                const Real mj = m[j], rhoj = rho[j];
-                div += vol[j] * vDotX * F;
-                PairContext<D> c{xij, vij, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rhoj, ci, cs[j], mj};
-                acc -= (mj * (pri + pr2[j]) * F) * xij;
-                visc.addAcceleration(c, acc);
-                diff += diffusion.rate(c, g);
-                muI = std::max(muI, std::fabs(h * vDotX * c.invR2Eta2));
+        Real muS = 0;
+        const std::int64_t c1 = firstCell(s + 1);
+        for (std::int64_t c = firstCell(s); c < c1; ++c) {
+            const std::uint32_t b = cellStart[c], e = cellStart[c + 1];
+            if (b == e) continue;
+            const int nr = grid.forwardRanges(c, rb, re);
+            for (std::uint32_t i = b; i < e; ++i) {
+                if (type[i] != fluid) continue;   // inert wall particle
+                const Vec<D> xi = x[i];
+                const Vec<D> vi = v[i];
+                const Real rhoi = rho[i];
+                const Real pri = pr2[i];
+                const Real ci = cs[i];
+                const Real mi = m[i];
+                const Real voli = vol[i];
+                Vec<D> accI = Vec<D>::zero();
+                Real drhoI = 0, muI = 0;
+                int nb = 0;
+                auto interact = [&]() SPH_ALWAYS_INLINE {
+                    for (int q = 0; q < nb; ++q) {
+                        const std::uint32_t j = batch[q];
+                        const Real r2 = batchR2[q];
+                        const Vec<D> xij = xi - x[j];
+                        const Vec<D> vij = vi - v[j];
+                        const Real F = kernel.F(std::sqrt(r2));
+                        const Real vDotX = dot(vij, xij);
+                        const Real mj = m[j], rhoj = rho[j], cj = cs[j];
+                        const Real cont = vDotX * F;
+                        drhoI += rhoi * vol[j] * cont;
+                        drho[j] += rhoj * voli * cont;
+                        const Real invR2Eta2 = 1 / (r2 + eta2);
+                        // per unit mass of the partner: i gains m_j a, j loses m_i a
+                        const PairContext<D> c{xij, vij, r2, invR2Eta2, F, vDotX, rhoi, rhoj, ci, cj, Real(1)};
+                        Vec<D> a = (-((pri + pr2[j]) * F)) * xij;
+                        visc.addAcceleration(c, a);
+                        accI += mj * a;
+                        acc[j] -= mi * a;
+                        drhoI += diffusion.rate(PairContext<D>{xij, vij, r2, invR2Eta2, F, vDotX, rhoi, rhoj, ci, cj, mj}, g);
+                        drho[j] += diffusion.rate(PairContext<D>{-xij, -vij, r2, invR2Eta2, F, vDotX, rhoj, rhoi, cj, ci, mi}, g);
+                        muI = std::max(muI, std::fabs(h * vDotX * invR2Eta2));
+                    }
+                    nb = 0;
+                };
+                for (int r = 0; r < nr; ++r) {
+                    const std::uint32_t jb = r == 0 ? i + 1 : rb[r];
+                    for (std::uint32_t j = jb; j < re[r]; ++j) {
+                        const Real r2 = norm2(xi - x[j]);
+                        batch[nb] = j;
+                        batchR2[nb] = r2;
+                        nb += (r2 < support2) & (r2 > selfR2) & (type[j] == fluid);
+                        if (nb == kBatch) interact();
+                    }
+                }
+                interact();
+                acc[i] += accI;
+                drho[i] += drhoI;
+                muS = std::max(muS, muI);
             }
-            nb = 0;
-        };
-        const Real selfR2 = Real(1e-18) * support2;
-        in.grid.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t e) {
-            for (std::uint32_t j = b; j < e; ++j) {
-                const Real r2 = norm2(xi - x[j]);
-                batch[nb] = j;
-                batchR2[nb] = r2;
-                nb += (r2 < support2) & (r2 > selfR2) & (type[j] == fluid);
-                if (nb == kBatch) interact();
-            }
-        });
-        interact();
+        }
+        return muS;
+    };
 
-        const Real invGamma = 1 / gammaW[i];
-        acc = (acc + sAcc[i]) * invGamma + g;
-        maxAcc2 = std::max(maxAcc2, norm2(acc));
-        maxMu = std::max(maxMu, muI);
-        out.acc[i] = acc;
-        out.drho[i] = (rhoi * (div - sDiv[i]) + diff) * invGamma;
+    // A particle's sums are complete once its strip and the one before have run.
+    auto finishStrip = [&](int s, Real& acc2, Real& cmax) {
+        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        for (std::uint32_t i = b; i < e; ++i) {
+            cmax = std::max(cmax, cs[i]);
+            if (type[i] != fluid) {   // inert wall particle
+                acc[i] = Vec<D>::zero();
+                drho[i] = 0;
+                continue;
+            }
+            const Real invGamma = 1 / gammaW[i];
+            const Vec<D> a = (acc[i] + sAcc[i]) * invGamma + g;
+            acc2 = std::max(acc2, norm2(a));
+            acc[i] = a;
+            drho[i] = (drho[i] - rho[i] * sDiv[i]) * invGamma;
+        }
+    };
+    auto zeroStrip = [&](int s) {
+        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        for (std::uint32_t i = b; i < e; ++i) {
+            acc[i] = Vec<D>::zero();
+            drho[i] = 0;
+        }
+    };
+
+#pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
+    {
+#pragma omp for schedule(dynamic, 1)
+        for (int q = 0; q < (strips + 1) / 2; ++q) {
+            const int s = 2 * q;
+            zeroStrip(s);
+            if (s + 1 < strips) zeroStrip(s + 1);
+            maxMu = std::max(maxMu, pairsOfStrip(s));
+        }
+#pragma omp for schedule(dynamic, 1)
+        for (int q = 0; q <= strips / 2; ++q) {
+            const int t = 2 * q - 1;
+            if (t >= 0) {
+                maxMu = std::max(maxMu, pairsOfStrip(t));
+                finishStrip(t, maxAcc2, maxC);
+            }
+            if (t + 1 < strips) finishStrip(t + 1, maxAcc2, maxC);
+        }
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

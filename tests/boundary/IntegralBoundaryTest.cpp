@@ -199,7 +199,9 @@ TEST(IntegralBoundary2D, ClosedFormSegmentIntegralMatchesQuadrature) {
                     const Vec2 a{0.1 * h + len, 0}, b{0.1 * h, 0};   // normal (0, 1)
                     const Real ref = wIntegralSegment(K, x, a, b, n);
                     const Real got = wIntegralSegmentClosed(K, integral::kernelCoefficientCount(K), x, a, b, n);
-                    worst = std::max(worst, std::fabs(got - ref) * h);
+                    // the end-point form of the boundary pass (F(t_b) - F(t_a), shared end points)
+                    const Real ends = wIntegralSegmentByEnds(K, integral::kernelCoefficientCount(K), x, a, b, n);
+                    worst = std::max({worst, std::fabs(got - ref) * h, std::fabs(ends - ref) * h});
                     nonzero += ref > 0;
                 }
             }
