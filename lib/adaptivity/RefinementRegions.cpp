@@ -1,5 +1,8 @@
 #include "adaptivity/RefinementRegions.h"
 
+#include "adaptivity/FreeSurfaceDetection.h"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,6 +18,16 @@ RefinementRegions<D>::RefinementRegions(const std::vector<RefinementRegion>& reg
         }
         g.level = r.level;
         g.motion = r.motion;
+        if (r.kind == "distanceTo" || r.kind == "freeSurface") {
+            g.distanceTo = true;
+            g.freeSurface = r.kind == "freeSurface";
+            g.distance = r.distance;
+            g.first = r.targetFirst;
+            g.count = r.targetCount;
+            g.surface = int(surfaces_.size());
+            surfaces_.emplace_back();
+            surfaceRegions_.push_back(regions_.size());
+        }
         regions_.push_back(g);
     }
 }
@@ -34,15 +47,118 @@ void RefinementRegions<D>::boxAt(std::size_t k, Real t, Vec<D>& lo, Vec<D>& hi) 
 }
 
 template <int D>
+const std::vector<Vec<D>>& RefinementRegions<D>::surfacePoints(std::size_t k) const {
+    static const std::vector<Vec<D>> none;
+    return regions_[k].distanceTo ? surfaces_[regions_[k].surface].points : none;
+}
+
+template <int D>
+void RefinementRegions<D>::updateSurfaces(const ParticleSet<D>& P, Real maxMargin) {
+    std::vector<Vec<D>> freeSurface;
+    bool detected = false;
+    for (std::size_t k : surfaceRegions_) {
+        const Region& g = regions_[k];
+        Surface& s = surfaces_[g.surface];
+        s.points.clear();
+        if (g.freeSurface) {   // the free-surface particles, detected once per pass for all such regions
+            if (!detected) freeSurface = freeSurfaceParticles(P);
+            detected = true;
+            s.points = freeSurface;
+        }
+        for (std::size_t i = 0; i < P.size() && !g.freeSurface; ++i) {
+            const std::int64_t id = P.id[i];
+            if (id < g.first || id >= g.first + g.count) continue;
+            Vec<D> x = P.x[i];
+            if (id >= 0 && std::size_t(id) < offsetById_.size()) x = x + offsetById_[std::size_t(id)];
+            s.points.push_back(x);
+        }
+        // (targetLevel only asks whether some point is within reach: the memory order of the
+        // points, which follows P's, does not change any result.)
+        s.cell = std::max(g.distance + maxMargin, Real(1e-9));
+        Vec<D> lo, hi;
+        for (int a = 0; a < D; ++a) {
+            lo[a] = 1e300;
+            hi[a] = -1e300;
+        }
+        for (const auto& p : s.points)
+            for (int a = 0; a < D; ++a) {
+                lo[a] = std::min(lo[a], p[a]);
+                hi[a] = std::max(hi[a], p[a]);
+            }
+        // buckets of at least distance + margin, coarsened if a tiny distance over a large
+        // patch would ask for more than 2^22 of them (the result does not depend on the size)
+        auto count = [&] {
+            double c = 1;
+            for (int a = 0; a < D; ++a) c *= s.points.empty() ? 1 : std::floor((hi[a] - lo[a]) / s.cell) + 1;
+            return c;
+        };
+        while (count() > double(1 << 22)) s.cell *= 2;
+        std::size_t nb = 1;
+        for (int a = 0; a < D; ++a) {
+            s.lo[a] = s.points.empty() ? 0 : lo[a];
+            s.n[a] = s.points.empty() ? 1 : int(std::floor((hi[a] - lo[a]) / s.cell)) + 1;
+            nb *= std::size_t(s.n[a]);
+        }
+        auto bucket = [&](const Vec<D>& p) {
+            std::size_t b = 0;
+            for (int a = D - 1; a >= 0; --a) {
+                const int c = std::clamp(int(std::floor((p[a] - s.lo[a]) / s.cell)), 0, s.n[a] - 1);
+                b = b * std::size_t(s.n[a]) + std::size_t(c);
+            }
+            return b;
+        };
+        s.start.assign(nb + 1, 0);
+        for (const auto& p : s.points) ++s.start[bucket(p) + 1];
+        for (std::size_t b = 0; b < nb; ++b) s.start[b + 1] += s.start[b];
+        s.order.resize(s.points.size());
+        std::vector<std::uint32_t> fill(s.start.begin(), s.start.end() - 1);
+        for (std::size_t w = 0; w < s.points.size(); ++w) s.order[fill[bucket(s.points[w])]++] = std::uint32_t(w);
+    }
+}
+
+template <int D>
+bool RefinementRegions<D>::nearSurface(const Surface& s, const Vec<D>& x, Real reach) const {
+    if (s.points.empty()) return false;
+    int c[D];
+    for (int a = 0; a < D; ++a) {
+        c[a] = int(std::floor((x[a] - s.lo[a]) / s.cell));
+        if (c[a] < -1 || c[a] > s.n[a]) return false;   // farther than one cell from every point
+    }
+    const Real r2 = reach * reach;
+    int o[D];
+    for (int a = 0; a < D; ++a) o[a] = -1;
+    while (true) {
+        std::size_t b = 0;
+        bool valid = true;
+        for (int a = D - 1; a >= 0; --a) {
+            const int ca = c[a] + o[a];
+            if (ca < 0 || ca >= s.n[a]) valid = false;
+            b = b * std::size_t(s.n[a]) + std::size_t(std::max(ca, 0));
+        }
+        if (valid)
+            for (std::uint32_t q = s.start[b]; q < s.start[b + 1]; ++q)
+                if (norm2(s.points[s.order[q]] - x) <= r2) return true;
+        int a = 0;
+        while (a < D && ++o[a] > 1) o[a++] = -1;
+        if (a == D) return false;
+    }
+}
+
+template <int D>
 int RefinementRegions<D>::targetLevel(const Vec<D>& x, Real t, Real margin) const {
     int level = 0;
     for (std::size_t k = 0; k < regions_.size(); ++k) {
-        if (regions_[k].level <= level) continue;
-        Vec<D> lo, hi;
-        boxAt(k, t, lo, hi);
+        const Region& g = regions_[k];
+        if (g.level <= level) continue;
         bool inside = true;
-        for (int a = 0; a < D; ++a) inside = inside && x[a] >= lo[a] - margin && x[a] <= hi[a] + margin;
-        if (inside) level = regions_[k].level;
+        if (g.distanceTo) {
+            inside = nearSurface(surfaces_[g.surface], x, g.distance + margin);
+        } else {
+            Vec<D> lo, hi;
+            boxAt(k, t, lo, hi);
+            for (int a = 0; a < D; ++a) inside = inside && x[a] >= lo[a] - margin && x[a] <= hi[a] + margin;
+        }
+        if (inside) level = g.level;
     }
     return level;
 }

@@ -1,5 +1,7 @@
 #include "adaptivity/ResolutionAdapter.h"
 
+#include "adaptivity/SplittingWallClearance.h"
+
 #include <algorithm>
 
 namespace sph {
@@ -22,6 +24,36 @@ ResolutionAdapter<D>::ResolutionAdapter(const RefinementSettings& s, KernelType 
 }
 
 template <int D>
+void ResolutionAdapter<D>::setWalls(const std::vector<std::int64_t>& wallId, const std::vector<Vec<D>>& wallX,
+                                    const std::vector<Vec<D>>& normal, const std::vector<Real>& distance, Real dp0,
+                                    const Vec<D>& lo, const Vec<D>& hi) {
+    dp0_ = dp0;
+    if (wallX.empty()) return;
+    if (regions_.hasSurfaces()) {   // surface offsets d_w n_w by wall id for distanceTo regions
+        std::int64_t maxId = -1;
+        for (auto id : wallId) maxId = std::max(maxId, id);
+        std::vector<Vec<D>> offset(std::size_t(maxId + 1), Vec<D>::zero());
+        for (std::size_t w = 0; w < wallId.size(); ++w)
+            if (wallId[w] >= 0) offset[std::size_t(wallId[w])] = distance[w] * normal[w];
+        regions_.setSurfaceOffsets(std::move(offset));
+    }
+    Vec<D> a = lo, b = hi;
+    for (int k = 0; k < D; ++k) {
+        a[k] -= margin_;
+        b[k] += margin_;
+    }
+    // Cells of dp0/2 and the drop of surface points that are not on the fluid side, as LUST
+    // (boundary/LustBoundary.cpp): phi is exact on flat walls. Only phi < c_1 <= dp0/2 near the
+    // wall matters here, so a reach of one kernel support is plenty.
+    wall_.build(wallX, normal, distance, a, b, Real(0.5) * dp0, margin_, Real(0.5) * dp0);
+}
+
+template <int D>
+Real ResolutionAdapter<D>::wallClearance(int level) const {
+    return wall_.empty() ? Real(0) : splittingWallClearance<D>(dp0_, plan_.stencil.size(), level);
+}
+
+template <int D>
 AdaptCounts ResolutionAdapter<D>::adapt(ParticleSet<D>& P, Real t, const std::vector<std::int64_t>& excludedIds) {
     AdaptCounts counts;
     constexpr auto fluid = static_cast<std::uint8_t>(ParticleType::fluid);
@@ -31,12 +63,17 @@ AdaptCounts ResolutionAdapter<D>::adapt(ParticleSet<D>& P, Real t, const std::ve
         for (auto id : excludedIds) m = std::max(m, id);
         return m + 1;
     };
+    if (regions_.hasSurfaces()) regions_.updateSurfaces(P, margin_);   // distanceTo: the patches' current surface
     const std::size_t n = P.size();
     flag_.assign(n, 0);
     bool any = false;
     for (std::size_t i = 0; i < n; ++i) {
         if (P.type[i] != fluid || P.level[i] >= maxLevel_) continue;
-        const bool s = P.level[i] < regions_.targetLevel(P.x[i], t, 0);
+        bool s = P.level[i] < regions_.targetLevel(P.x[i], t, 0);
+        if (s && !daughtersClearOfWall(wall_, plan_, P.x[i], P.h[i], wallClearance(P.level[i] + 1))) {
+            s = false;
+            ++counts.heldAtWall;
+        }
         flag_[i] = s;
         any = any || s;
     }

@@ -8,12 +8,15 @@
 // hysteresisMargin outside every region of its level: a particle oscillating across a region
 // edge by less than the margin does not split and merge back and forth. The margin is one
 // kernel support of the base resolution (2 h0 for the Wendland kernel).
+// Next to a wall a mother splits only if its daughters keep the wall clearance of
+// SplittingWallClearance.h (setWalls; without it there is no wall test).
 // New ids are one above the largest id in the set or among the excluded particles, recomputed
 // at each call, so a restarted run numbers its particles as the uninterrupted one.
 
 #include "adaptivity/ParticleCoalescing.h"
 #include "adaptivity/ParticleSplitting.h"
 #include "adaptivity/RefinementRegions.h"
+#include "boundary/WallDistanceField.h"
 #include "core/ParticleSet.h"
 #include "core/Settings.h"
 
@@ -25,6 +28,7 @@ namespace sph {
 struct AdaptCounts {
     std::size_t splits = 0;   // mothers split
     std::size_t merges = 0;   // pairs merged
+    std::size_t heldAtWall = 0;   // mothers not split because a daughter would be too near a wall
 };
 
 template <int D>
@@ -35,6 +39,19 @@ public:
 
     // One adapt pass at time t. excludedIds: ids no longer in P that must not be reused.
     AdaptCounts adapt(ParticleSet<D>& P, Real t, const std::vector<std::int64_t>& excludedIds);
+
+    // The wall surface for the clearance test at splitting (SplittingWallClearance.h) and for
+    // the surface points of distanceTo regions (RefinementRegions.h): the wall particles' ids,
+    // positions, unit normals into the fluid and distances to the surface they stand for
+    // (core/BoundaryParticleData.h), the lattice spacing dp0 and the box to cover (the domain).
+    // Call once; without it (or with no wall particles) splitting ignores walls and distanceTo
+    // regions measure from the wall particles' centres.
+    void setWalls(const std::vector<std::int64_t>& wallId, const std::vector<Vec<D>>& wallX,
+                  const std::vector<Vec<D>>& normal, const std::vector<Real>& distance, Real dp0, const Vec<D>& lo,
+                  const Vec<D>& hi);
+    const WallDistanceField<D>& wallDistance() const { return wall_; }
+    // The clearance c_L a daughter of level L keeps from a wall (0 without setWalls).
+    Real wallClearance(int level) const;
 
     const SplittingPlan& plan() const { return plan_; }
     Real hysteresisMargin() const { return margin_; }
@@ -51,6 +68,8 @@ private:
     int maxLevel_;
     Real margin_;
     std::vector<std::uint8_t> flag_;
+    WallDistanceField<D> wall_;
+    Real dp0_ = 0;
 };
 
 } // namespace sph

@@ -198,11 +198,18 @@ struct RegionMotion {
 
 struct RefinementRegion {
     std::string name;
-    std::string kind = "box";            // box (distanceTo, surfaces: not in this version)
+    std::string kind = "box";            // box | distanceTo | freeSurface (closed surfaces: not in this version)
     Box box;
     int level = 1;                       // 1..maxLevel
     RegionMotion motion;
     int line = 0;
+    // distanceTo: the fluid within `distance` of the surface of wall patch `target`, whose wall
+    // particles hold the ids [targetFirst, targetFirst + targetCount) (state string wallPatches;
+    // set by resolveRefinementTargets, io/RefinementDictionary.h, at start-up). freeSurface:
+    // `distance` holds the band (the fluid within it of the free surface).
+    std::string target;
+    double distance = 0;
+    long long targetFirst = 0, targetCount = 0;
 };
 
 struct RefinementSettings {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <stdexcept>
 
 namespace sph {
@@ -238,10 +239,12 @@ void FluidSolver<D>::advanceSymplectic(Real dt) {
         }
     }
 
-    // The cells were sized for a small move; a re-sort keeps the neighbour set complete if
-    // a particle moved further than the skin in the half step (rare: needs |v| > c0 / 2).
+    // The cells were sized for a small move: the pair loop centres each particle's stencil on
+    // the cell it was sorted into, so two particles may each have moved half the skin since the
+    // sort; a re-sort keeps the neighbour set complete beyond that (rare: with dt <= maxCo h / c
+    // it needs |v| > c / (20 maxCo), a quarter of the sound speed at maxCo 0.2).
     const auto ts = Clock::now();
-    if (half * maxSpeedAtSort_ > skin_) sortByCell();
+    if (half * maxSpeedAtSort_ > Real(0.5) * skin_) sortByCell();
     const auto te = Clock::now();
     evaluate();
     const auto tf = Clock::now();
@@ -328,6 +331,29 @@ void FluidSolver<D>::sizeGridForLargestH() {
         // the uniform size a level-1 particle (support h0) tests about 30 % fewer candidates.
         grid_.setup(domain_.lo, domain_.hi, model_->support() * (hGrid / prm_.h) + skin_, 4);
     }
+}
+
+template <int D>
+void FluidSolver<D>::setRefinementWalls(const BoundaryParticleData<D>& walls, Real dp) {
+    if (!adapter_) throw std::logic_error("FluidSolver: setRefinementWalls before enableRefinement");
+    std::unordered_map<std::int64_t, std::size_t> byId;
+    byId.reserve(walls.size());
+    for (std::size_t w = 0; w < walls.size(); ++w) byId.emplace(walls.id[w], w);
+    std::vector<Vec<D>> x, n;
+    std::vector<Real> d;
+    std::vector<std::int64_t> ids;
+    for (std::size_t i = 0; i < P_.size(); ++i) {
+        if (P_.type[i] != std::uint8_t(ParticleType::wall)) continue;
+        auto it = byId.find(P_.id[i]);
+        if (it == byId.end())
+            throw std::runtime_error("wall particle " + std::to_string(P_.id[i]) +
+                                     " has no normal in constant/boundaryParticles.h5: re-run sphPreProcess");
+        ids.push_back(P_.id[i]);
+        x.push_back(P_.x[i]);
+        n.push_back(walls.normal[it->second]);
+        d.push_back(walls.distance[it->second]);
+    }
+    adapter_->setWalls(ids, x, n, d, dp, domain_.lo, domain_.hi);
 }
 
 template <int D>

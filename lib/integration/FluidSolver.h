@@ -96,6 +96,11 @@ public:
     // prepareStep. baseMass: the nominal mass of a level-0 particle. A uniform case never calls it.
     void enableRefinement(const RefinementSettings& settings, const Schemes& schemes, const ViscositySettings& viscosity,
                           Real baseMass);
+    // Variable resolution next to walls: the wall particles' normals and distances
+    // (constant/boundaryParticles.h5) give the adapt step the wall surface, so a particle next
+    // to a wall splits only if its daughters keep clear of it (adaptivity/SplittingWallClearance.h).
+    // Call after enableRefinement; dp: the lattice spacing.
+    void setRefinementWalls(const BoundaryParticleData<D>& walls, Real dp);
     // Splits and coalesces at time t (after advance); nothing without enableRefinement. The
     // particle order changes; the next prepareStep re-sorts.
     AdaptCounts adapt(Real t);

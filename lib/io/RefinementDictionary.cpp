@@ -2,7 +2,11 @@
 
 #include "io/YamlDict.h"
 
+#include "core/InputError.h"
+
+#include <algorithm>
 #include <cctype>
+#include <sstream>
 
 namespace sph {
 
@@ -64,20 +68,36 @@ std::optional<RefinementSettings> readRefinementDict(const std::filesystem::path
                                    YamlDict::describeNode(regions.node(name)));
         YamlDict r = regions.subDict(name);
         r.onlyKeys({"box", "level", "motion", "distanceTo", "distance", "freeSurface", "band"});
-        for (const char* k : {"distanceTo", "freeSurface"})
-            if (r.has(k))
-                r.fail(k, std::string("refinement regions of kind '") + k +
-                              "' are not implemented in this version of sphSuite: use a box region "
-                              "(optionally with a motion)");
-        if (r.has("distance") || r.has("band"))
-            r.fail(r.has("distance") ? "distance" : "band",
-                   "only meaningful with distanceTo / freeSurface, which this version does not implement");
+        if (r.has("band") && !r.has("freeSurface")) r.fail("band", "only meaningful with freeSurface: true");
         RefinementRegion region;
         region.name = name;
         region.line = regions.lineOf(name);
-        region.box = r.requireBox("box", dimension);
+        if (r.has("freeSurface")) {
+            // the fluid within `band` of the free surface (adaptivity/FreeSurfaceDetection.h)
+            if (!r.getBool("freeSurface", true))
+                r.fail("freeSurface", "expected freeSurface: true (leave the region out to switch it off)");
+            for (const char* k : {"box", "motion", "distanceTo", "distance"})
+                if (r.has(k))
+                    r.fail(k, "a freeSurface region is given by its band alone: no box, motion, distanceTo or distance");
+            region.kind = "freeSurface";
+            region.distance = r.requireNumber("band", Range::positive());
+        } else if (r.has("distanceTo")) {
+            // snappyHexMesh's refinementRegions mode distance: the fluid within `distance` of a
+            // wall patch; the region follows the patch, so it has no box and no motion of its own.
+            if (r.has("box")) r.fail("box", "a distanceTo region is defined by its patch and distance: no box");
+            if (r.has("motion"))
+                r.fail("motion", "a distanceTo region follows its patch: no motion of its own");
+            region.kind = "distanceTo";
+            region.target = r.requireString("distanceTo");
+            if (region.target.empty()) r.fail("distanceTo", "expected the name of a wall patch (walls: in preProcessDict)");
+            region.distance = r.requireNumber("distance", Range::positive());
+        } else {
+            if (r.has("distance"))
+                r.fail("distance", "only meaningful with distanceTo (a box region is given by its box)");
+            region.box = r.requireBox("box", dimension);
+            if (r.has("motion")) region.motion = readMotion(r, dimension);
+        }
         region.level = r.requireInt("level", Range::closed(1, s.maxLevel));
-        if (r.has("motion")) region.motion = readMotion(r, dimension);
         r.finish();
         s.regions.push_back(region);
     }
@@ -100,6 +120,44 @@ std::optional<RefinementSettings> readRefinementDict(const std::filesystem::path
     s.coalescing = d.getBool("coalescing", true);
     d.finish();
     return s;
+}
+
+void resolveRefinementTargets(RefinementSettings& s, const std::filesystem::path& file, const std::string& wallPatches,
+                              const std::vector<std::string>& bodies) {
+    struct Patch {
+        std::string name;
+        long long first = 0, count = 0;
+    };
+    std::vector<Patch> patches;
+    {
+        std::istringstream in(wallPatches);
+        Patch p;
+        double box[6];
+        while (in >> p.name >> p.first >> p.count >> box[0] >> box[1] >> box[2] >> box[3] >> box[4] >> box[5])
+            patches.push_back(p);
+    }
+    for (auto& r : s.regions) {
+        if (r.kind != "distanceTo") continue;
+        const std::string key = "regions." + r.name + ".distanceTo";
+        auto it = std::find_if(patches.begin(), patches.end(), [&](const Patch& p) { return p.name == r.target; });
+        if (it != patches.end()) {
+            r.targetFirst = it->first;
+            r.targetCount = it->count;
+            continue;
+        }
+        std::string known;
+        for (const auto& p : patches) known += (known.empty() ? "" : ", ") + p.name;
+        if (std::find(bodies.begin(), bodies.end(), r.target) != bodies.end())
+            throw InputError(file.string(), r.line, key,
+                             "'" + r.target + "' is a body: distanceTo a body is not implemented in this version "
+                             "(the state files carry no particle ids per body); expected a wall patch" +
+                                 (known.empty() ? std::string() : ": one of " + known));
+        throw InputError(file.string(), r.line, key,
+                         "expected the name of a wall patch (walls: in system/preProcessDict)" +
+                             (known.empty() ? std::string(", but the case has none (re-run sphPreProcess?)")
+                                            : ": one of " + known) +
+                             ", got '" + r.target + "'");
+    }
 }
 
 } // namespace sph

@@ -109,3 +109,38 @@ TEST(ResolutionAdapter, RegionAtRestDoesNotCycleAtItsEdge) {
     }
     EXPECT_EQ(P.size(), n);
 }
+
+// The "particles it leaves behind coalesce back", at every pass rather than at the end:
+// the refined mass farther than the hysteresis margin + dp outside the moving box (i.e. where
+// coalescing must have acted) stays bounded while the box sweeps 1.5 m, instead of growing with
+// the swept area (about 3000 base masses). What may stay behind are orphans, refined particles
+// left without a same-level partner within reach. Measured maxima over the 701 passes: square
+// 1.25 base masses, hexagonal 21.3 (its unequal daughters need several merges to rebuild a base
+// mass, the 0.5 % also seen at the end). Bounds: 2 base masses (square) and 1 % of the lattice,
+// 40 base masses (hexagonal); stalled coalescing gives hundreds.
+TEST(ResolutionAdapter, MovingBoxLeavesNoRefinedParticlesBehindAtAnyPass) {
+    for (const char* stencil : {"square", "hexagonal"}) {
+        ParticleSet<2> P = lattice(100, 40);
+        const double h0 = 1.3 * kDp, support0 = 2 * h0, mBase = 1000 * kDp * kDp;
+        ResolutionAdapter<2> a(boxRegion(0.1, 0.2, 0.5, stencil), KernelType::wendlandC2, h0, support0, mBase);
+        const double reach = a.hysteresisMargin() + kDp;
+        const double bound = std::string(stencil) == "square" ? 2.0 : 40.0;
+        double worst = 0;
+        for (int step = 0; step <= 700; ++step) {
+            const double t = step * 0.004;
+            a.adapt(P, t, {});
+            Vec<2> lo, hi;
+            a.regions().boxAt(0, t, lo, hi);
+            double behind = 0;
+            for (std::size_t i = 0; i < P.size(); ++i) {
+                if (P.level[i] == 0) continue;
+                bool far = false;
+                for (int k = 0; k < 2; ++k) far = far || P.x[i][k] < lo[k] - reach || P.x[i][k] > hi[k] + reach;
+                if (far) behind += P.mass[i];
+            }
+            worst = std::max(worst, behind / mBase);
+            ASSERT_LE(behind / mBase, bound) << stencil << " step " << step;
+        }
+        std::cout << stencil << ": largest refined mass left beyond margin + dp: " << worst << " base masses\n";
+    }
+}

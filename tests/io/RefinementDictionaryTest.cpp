@@ -137,10 +137,30 @@ TEST(RefinementDictionary, BadInputNamesFileLineAndKey) {
          4, "box", "2"},
         {"unknown region key", replaceLine(good, 4, "  nearWall:  {box: {min: [3.5, 0], max: [4, 1]}, lvl: 1}"), 4,
          "regions.nearWall.lvl", "unknown"},
-        {"distanceTo refused", replaceLine(good, 4, "  nearWall:  {distanceTo: cylinder, distance: 0.3, level: 1}"), 4,
-         "regions.nearWall.distanceTo", "not implemented"},
-        {"freeSurface refused", replaceLine(good, 4, "  nearWall:  {freeSurface: true, band: 0.1, level: 1}"), 4,
-         "regions.nearWall.freeSurface", "not implemented"},
+        {"distanceTo without distance", replaceLine(good, 4, "  nearWall:  {distanceTo: tank, level: 1}"), 4,
+         "regions.nearWall.distance", "missing"},
+        {"distanceTo distance not positive", replaceLine(good, 4, "  nearWall:  {distanceTo: tank, distance: 0, level: 1}"),
+         4, "regions.nearWall.distance", "> 0"},
+        {"distanceTo with a box",
+         replaceLine(good, 4, "  nearWall:  {distanceTo: tank, distance: 0.3, box: {min: [0, 0], max: [1, 1]}, level: 1}"),
+         4, "regions.nearWall.box", "no box"},
+        {"distanceTo with a motion",
+         replaceLine(good, 4, "  nearWall:  {distanceTo: tank, distance: 0.3, level: 1, motion: {type: linear, velocity: [1, 0]}}"),
+         4, "regions.nearWall.motion", "follows its patch"},
+        {"distanceTo not a name", replaceLine(good, 4, "  nearWall:  {distanceTo: [tank], distance: 0.3, level: 1}"), 4,
+         "regions.nearWall.distanceTo", "expected a name"},
+        {"distance on a box region",
+         replaceLine(good, 4, "  nearWall:  {box: {min: [3.5, 0], max: [4, 1]}, distance: 0.3, level: 1}"), 4,
+         "regions.nearWall.distance", "distanceTo"},
+        {"freeSurface without band", replaceLine(good, 4, "  nearWall:  {freeSurface: true, level: 1}"), 4,
+         "regions.nearWall.band", "missing"},
+        {"freeSurface false", replaceLine(good, 4, "  nearWall:  {freeSurface: false, band: 0.1, level: 1}"), 4,
+         "regions.nearWall.freeSurface", "freeSurface: true"},
+        {"freeSurface with a box",
+         replaceLine(good, 4, "  nearWall:  {freeSurface: true, band: 0.1, box: {min: [0, 0], max: [1, 1]}, level: 1}"), 4,
+         "regions.nearWall.box", "band alone"},
+        {"band without freeSurface", replaceLine(good, 4, "  nearWall:  {box: {min: [3.5, 0], max: [4, 1]}, band: 0.1, level: 1}"),
+         4, "regions.nearWall.band", "freeSurface"},
         {"unknown motion type", replaceLine(good, 5, "  sweep: {box: {min: [0, 0], max: [0.5, 0.5]}, level: 2, motion: {type: spin}}"),
          5, "regions.sweep.motion.type", "linear"},
         {"linear motion without velocity",
@@ -173,6 +193,52 @@ TEST(RefinementDictionary, BadInputNamesFileLineAndKey) {
             }
             EXPECT_NE(msg.find(b.key), std::string::npos) << b.what << ": " << msg;
             EXPECT_NE(msg.find(b.says), std::string::npos) << b.what << ": " << msg;
+        }
+    }
+}
+
+// distanceTo regions (snappyHexMesh's mode distance): read, then bound to the wall patch's
+// particle ids from the state string wallPatches; an unknown patch or a body is refused with the
+// region's line and key.
+TEST(RefinementDictionary, DistanceToReadsAndResolvesAgainstTheWallPatches) {
+    TempDir t;
+    const auto f = t.write("system/refinementDict",
+                           "maxLevel: 2\n"                                                       // 1
+                           "regions:\n"                                                          // 2
+                           "  box:   {box: {min: [0, 0], max: [1, 1]}, level: 1}\n"              // 3
+                           "  wall:  {distanceTo: obstacle, distance: 0.25, level: 2}\n");       // 4
+    auto s = readRefinementDict(f, 2);
+    ASSERT_TRUE(s.has_value());
+    ASSERT_EQ(s->regions.size(), 2u);
+    EXPECT_EQ(s->regions[0].kind, "box");
+    EXPECT_EQ(s->regions[1].kind, "distanceTo");
+    EXPECT_EQ(s->regions[1].target, "obstacle");
+    EXPECT_EQ(s->regions[1].distance, 0.25);
+    EXPECT_EQ(s->regions[1].level, 2);
+    EXPECT_EQ(s->regions[1].line, 4);
+    {
+        const auto g = t.write("system/refinementDict2", "maxLevel: 1\nregions:\n  top: {freeSurface: true, band: 0.12, level: 1}\n");
+        auto fs = readRefinementDict(g, 2);
+        ASSERT_TRUE(fs.has_value());
+        EXPECT_EQ(fs->regions[0].kind, "freeSurface");
+        EXPECT_EQ(fs->regions[0].distance, 0.12);   // the band
+    }
+    const std::string patches = "tank 0 1236 0 0 0 4 4 0 obstacle 1236 120 2 0 0 2.2 0.3 0 ";
+    resolveRefinementTargets(*s, f, patches, {});
+    EXPECT_EQ(s->regions[1].targetFirst, 1236);
+    EXPECT_EQ(s->regions[1].targetCount, 120);
+    for (const auto& [name, says] : std::vector<std::pair<std::string, std::string>>{
+             {"cylinder", "is a body"}, {"nowhere", "one of tank, obstacle"}}) {
+        auto u = *s;
+        u.regions[1].target = name;
+        try {
+            resolveRefinementTargets(u, f, patches, {"cylinder"});
+            ADD_FAILURE() << name << ": accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), f.string());
+            EXPECT_EQ(e.line(), 4);
+            EXPECT_EQ(e.key(), "regions.wall.distanceTo");
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
         }
     }
 }
