@@ -34,10 +34,14 @@ public:
     // wall particles and fluid particles away from walls), in the solver's current order.
     const std::vector<Vec<D>>& wallAcceleration() const { return wallAcc_; }
 
-    // Force of the fluid on each wall particle's share of the wall, indexed by wall particle
-    // id (0..maxWallId): the reaction -m_i a_i^wall of every fluid particle i, given to the
-    // wall particle nearest to i (within the neighbour stencil of grid). Summed over the
-    // wall particles of a patch it is the pressure + viscous force on that patch.
+    // Force of the fluid on the walls, indexed by wall particle id (0..maxWallId): the
+    // reaction -m_i a_i^wall of every fluid particle i, given whole to the wall particle
+    // nearest to i (within the neighbour stencil of grid). Only its sum over all wall particles
+    // is meaningful (the total wall force, tests/boundary/LustTest.cpp,
+    // tests/functions/ForcesBoundaryTest.cpp); the share of one patch or face is not: a bottom
+    // corner particle's floor support lands on the side wall. The forces function object does
+    // not use it: it sends each fictitious pair's reaction to the wall particle at x_k
+    // (functions/ForcesLust.h).
     std::vector<Vec<D>> wallParticleForces(const ParticleSet<D>& P, const CellGrid<D>& grid) const;
 
 private:

@@ -27,7 +27,8 @@ WallForces sumForces(SampleInput<D>& in, const std::vector<FunctionContext::Wall
     const auto& fluid = in.fluid();
     // ids -> index: the arrays are in cell order, so look patch members up by id.
     for (std::size_t j = 0; j < P.size(); ++j) {
-        if (P.type[j] != static_cast<std::uint8_t>(ParticleType::wall)) continue;
+        // wall particles (wall patches) and body particles (bodies): both DBC boundary particles
+        if (P.type[j] == static_cast<std::uint8_t>(ParticleType::fluid)) continue;
         bool member = false;
         for (const auto& w : patches) member = member || inPatch(w, P.id[j], P.x[j]);
         if (!member) continue;
@@ -91,9 +92,6 @@ WallForces wallForces(SampleInput<D>& in, const std::vector<FunctionContext::Wal
 template <int D>
 Forces<D>::Forces(const FunctionObjectSpec& spec, const FunctionContext& ctx) : FunctionObject<D>(spec) {
     // "tank" is a whole wall entry; "tank.left" one face of its box (face names as `open:`).
-    // LUST and INTEGRAL read the case's wall data (constant/) here, before any file is written.
-    if (ctx.boundary == BoundaryType::lust) lust_ = std::make_unique<LustWallForces<D>>(ctx);
-    if (ctx.boundary == BoundaryType::integral) integral_ = std::make_unique<IntegralWallForces<D>>(ctx);
     static const char* faces2[] = {"left", "right", "bottom", "top"};
     static const char* faces3[] = {"left", "right", "front", "back", "bottom", "top"};
     for (const auto& name : spec.patches) {
@@ -122,14 +120,41 @@ Forces<D>::Forces(const FunctionObjectSpec& spec, const FunctionContext& ctx) : 
                 patches_.push_back(w);
                 found = true;
             }
+        // A body (preProcessDict `bodies`): its body particles. Under DBC they are boundary
+        // particles like a wall's (physics/ForceEvaluation.h: every non-fluid neighbour of a
+        // fluid particle), so the same pair sum gives the force on them. LUST and INTEGRAL
+        // build their boundary from the walls alone (the LUST field from wall particles, the
+        // INTEGRAL boundary elements from wall surfaces) and the fluid there has no pair with a
+        // body particle: the solver exerts no force between fluid and body, so there is no
+        // force on the body to report, and a number would mislead.
+        for (const auto& b : ctx.bodyPatches) {
+            if (b.name != wall || found) continue;
+            if (dot != std::string::npos)
+                throw InputError(ctx.dictFile.string(), spec.line, functionKey(ctx, spec, "patches"),
+                                 "a body name without a face ('" + wall + "'; faces are for box walls), got '" +
+                                     name + "'");
+            if (ctx.boundary != BoundaryType::dbc)
+                throw InputError(ctx.dictFile.string(), spec.line, functionKey(ctx, spec, "patches"),
+                                 "a wall of preProcessDict for boundary " + toString(ctx.boundary) + ", got body '" +
+                                     name + "': forces on bodies are computed with boundary dbc only (under " +
+                                     toString(ctx.boundary) + " the fluid does not interact with body particles)");
+            patches_.push_back(b);
+            found = true;
+        }
         if (!found) {
-            std::string known;
+            std::string known, bodies;
             for (const auto& w : ctx.wallPatches) known += (known.empty() ? "" : ", ") + w.name;
+            for (const auto& b : ctx.bodyPatches) bodies += (bodies.empty() ? "" : ", ") + b.name;
             throw InputError(ctx.dictFile.string(), spec.line, functionKey(ctx, spec, "patches"),
-                             "a wall of preProcessDict, got '" + name + "' (walls: " +
-                                 (known.empty() ? std::string("none recorded; re-run sphPreProcess") : known) + ")");
+                             "a wall or body of preProcessDict, got '" + name + "' (walls: " +
+                                 (known.empty() ? std::string("none recorded; re-run sphPreProcess") : known) +
+                                 "; bodies: " + (bodies.empty() ? std::string("none") : bodies) + ")");
         }
     }
+    // LUST and INTEGRAL read the case's wall data (constant/) here, after the patches are known
+    // good and before any file is written.
+    if (ctx.boundary == BoundaryType::lust) lust_ = std::make_unique<LustWallForces<D>>(ctx);
+    if (ctx.boundary == BoundaryType::integral) integral_ = std::make_unique<IntegralWallForces<D>>(ctx);
 }
 
 template <int D>

@@ -56,6 +56,11 @@ FunctionContext makeFunctionContext(const CaseSettings& s, const StateInfo& star
                w.boxMax[1] >> w.boxMax[2])
             c.wallPatches.push_back(w);
     }
+    if (auto it = start.strings.find("bodyPatches"); it != start.strings.end()) {
+        std::istringstream in(it->second);
+        FunctionContext::WallPatch b;
+        while (in >> b.name >> b.first >> b.count) c.bodyPatches.push_back(b);
+    }
     const char* axis[3] = {"X", "Y", "Z"};
     c.hasDomain = true;
     for (int k = 0; k < c.dimension; ++k) {

@@ -7,7 +7,6 @@
 #include "core/Settings.h"
 
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,15 +39,12 @@ struct FunctionContext {
         bool faceMax = false;     // the max side of faceAxis (right, back/top)
     };
     std::vector<WallPatch> wallPatches;
+    // Bodies (state string `bodyPatches`): name and body particle id range [first, first+count)
+    // (bodies come after the fluid, in dictionary order); no faces (faceAxis -1).
+    std::vector<WallPatch> bodyPatches;
     // The wall treatment (sphSchemes `boundary`): forces sums what that treatment exerts on
-    // the walls (DBC pair forces from the particles; LUST from the solver, below).
+    // the walls, recomputed from the sampled particles and constant/ (functions/Forces.h).
     BoundaryType boundary = BoundaryType::dbc;
-    // boundary: lust, set by sphFoam only: the force of the fluid on each wall particle, indexed
-    // by wall particle id (FluidSolver::lustWallParticleForces, boundary/LustBoundary.h), at
-    // the solver's last force evaluation. The fictitious particles exist only inside the
-    // solver's pair loop and the state files do not carry them, so sphPostProcess leaves it
-    // empty and forces refuses a LUST case offline. Called only when a forces function samples.
-    std::function<std::vector<Vector3>()> lustWallParticleForces;
 };
 
 // rho0, B, gamma, dp and the domain from the state file's scalars (as sphPreProcess wrote

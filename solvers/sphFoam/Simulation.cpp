@@ -6,6 +6,7 @@
 #include "integration/StabilityGuard.h"
 #include "io/BoundaryElementsFile.h"
 #include "io/BoundaryParticlesFile.h"
+#include "io/RefinementDictionary.h"
 #include "io/StateFile.h"
 #include "io/TimeFolders.h"
 #include "io/VtpWriter.h"
@@ -147,9 +148,21 @@ public:
             // (boundary/IntegralBoundary.h, docs/boundary-conditions.md "INTEGRAL").
             solver_->setIntegralWalls(readBoundaryElements<D>(be), s.schemes, s.physics.viscosity, D == 2 ? 10 : 20, dp);
         }
-        if (s.refinement)   // system/refinementDict: the variable-h loop and the adapt step
-            solver_->enableRefinement(*s.refinement, s.schemes, s.physics.viscosity,
+        if (s.refinement) {   // system/refinementDict: the variable-h loop and the adapt step
+            // distanceTo regions: the wall patches' particle ids (state string wallPatches)
+            RefinementSettings refinement = *s.refinement;
+            std::vector<std::string> bodyNames;
+            if (s.preProcess)
+                for (const auto& b : s.preProcess->bodies) bodyNames.push_back(b.name);
+            const auto wp = info_.strings.find("wallPatches");
+            resolveRefinementTargets(refinement, s.caseDir / "system" / "refinementDict",
+                                     wp == info_.strings.end() ? std::string() : wp->second, bodyNames);
+            solver_->enableRefinement(refinement, s.schemes, s.physics.viscosity,
                                       prm.rho0 * std::pow(dp, double(D)));
+            // the wall surface for the clearance test at splitting (adaptivity/SplittingWallClearance.h)
+            const fs::path bp = s.caseDir / "constant" / "boundaryParticles.h5";
+            if (fs::exists(bp)) solver_->setRefinementWalls(readBoundaryParticles<D>(bp), dp);
+        }
         for (auto& e : extras) {
             if (e.name == "verletPreviousVelocity" && e.components == D) {
                 auto& vp = solver_->verletPreviousVelocity();
@@ -171,17 +184,6 @@ public:
         }
         startDir_ = startDir;
         FunctionContext fctx = makeFunctionContext(s, info_);
-        if (s.schemes.boundary == BoundaryType::lust)   // forces: the solver's LUST wall forces, by wall id
-            fctx.lustWallParticleForces = [this] {
-                std::vector<Vector3> f;   // empty before the first force evaluation: forces writes nan
-                if (!solver_->lust() || solver_->lust()->wallAcceleration().empty()) return f;
-                for (const auto& v : solver_->lustWallParticleForces()) {
-                    Vector3 w{0, 0, 0};
-                    for (int a = 0; a < D; ++a) w[a] = v[a];
-                    f.push_back(w);
-                }
-                return f;
-            };
         functions_ = std::make_unique<FunctionObjectList<D>>(s.control.functions, fctx);
     }
 
@@ -207,6 +209,12 @@ public:
                 << a->plan().stencil.name << " (" << a->plan().stencil.size() << " daughters, eps " << a->plan().eps
                 << ", alpha " << a->plan().alpha << ", E* " << a->plan().Estar << "), coalescing "
                 << (r.coalescing ? "on" : "off") << ", hysteresis margin " << a->hysteresisMargin() << " m\n";
+            if (a->wallDistance().empty())
+                out << "Warning: no wall surface (constant/boundaryParticles.h5 missing or no walls): particles "
+                       "next to a wall split without the wall clearance test\n";
+            else
+                out << "Wall clearance at splitting: daughters of level 1 keep " << a->wallClearance(1)
+                    << " m from the walls\n";
             // A fresh run refines its initial particles before the first step (one level per
             // pass); a restart starts from a state that was adapted before it was written.
             if (step_ == 0) {
@@ -215,8 +223,10 @@ public:
                     const AdaptCounts c = solver_->adapt(time_);
                     total.splits += c.splits;
                     total.merges += c.merges;
+                    total.heldAtWall = c.heldAtWall;   // the last pass: the particles still held
                 }
-                out << "Initial refinement: " << total.splits << " split(s); " << levelLine() << "\n";
+                out << "Initial refinement: " << total.splits << " split(s), " << total.heldAtWall
+                    << " held by the wall clearance; " << levelLine() << "\n";
             }
         }
         out << "\nStarting time loop\n\n" << std::flush;

@@ -204,6 +204,18 @@ int run(const sph::CaseSettings& cs, Clock::time_point start) {
         }
         info.strings["wallPatches"] = patches.str();
     }
+    // Bodies for the forces function object: "name first count" per body entry; body particles
+    // come after the fluid, each entry one contiguous id range in dictionary order.
+    {
+        std::ostringstream bodies;
+        std::int64_t first = std::int64_t(r.nWall + r.nFluid);
+        for (const auto& e : r.entries) {
+            if (!e.body) continue;
+            bodies << e.name << ' ' << first << ' ' << e.count << ' ';
+            first += std::int64_t(e.count);
+        }
+        info.strings["bodyPatches"] = bodies.str();
+    }
 
     // ---- BEGIN boundary elements and bodies (BE helper; docs/preprocessing.md, "Boundary
     // elements and bodies") ----
