@@ -283,6 +283,34 @@ sph_case_check(physics_lust_tankForces2D_tankForce physics_lust_tankForces2D phy
 sph_case_check(physics_lust_tankForces2D_offlineMatch physics_lust_tankForces2D physics
   ${S}/tankForces.sh --offlineMatch ${W}/physics_lust_tankForces2D)
 
+# ---- physics: dam break with refinement (issue 5): tutorials/damBreak/damBreak2DRefined, dp 0.04
+# with one level (square stencil: daughters of the dp 0.02 mass) in [3, 4] x [0, 1.2], the last
+# metre of the bed in front of the right wall, which the front enters at about t = 0.52 s; run to
+# 0.8 s as physics_damBreak2D (the uniform dp 0.02 run). The issue's test: the surge front within
+# the same tolerance as the uniform fine run (the same checker and bounds as physics_damBreak2D_front:
+# fitted lag |tau| <= 0.1 s, RMS <= 0.05 H, Ritter never exceeded), with fewer particles than the
+# uniform fine run at every written time (all particles, the cost of a step, and the fluid alone).
+# Measured: RMS 0.0202 H (uniform dp 0.02: 0.0206 H; uniform dp 0.04: 0.0217 H); 3275 particles
+# (2039 fluid) at 0.8 s against 7436 (5000); mass through the splits to round-off. 14.5 s CPU,
+# 55 s wall on one shared core. docs/variable-resolution.md, "Dam break with refinement".
+sph_case_run(physics_damBreak2DRefined physics ${T}/damBreak/damBreak2DRefined system/controlDict:endTime=0.8
+  system/controlDict:writeInterval=0.02)
+sph_case_check(physics_damBreak2DRefined_front physics_damBreak2DRefined physics
+  $<TARGET_FILE:sphCheck> front ${W}/physics_damBreak2DRefined ${T}/damBreak/damBreak2DRefined/constant/experiments/koshizuka_oka_1996_front.txt 1.0 2.0 0.05 0.1)
+sph_case_check(physics_damBreak2DRefined_fewerParticles physics_damBreak2DRefined physics
+  $<TARGET_FILE:sphCheck> fewerParticles ${W}/physics_damBreak2DRefined ${W}/physics_damBreak2D)
+set_tests_properties(physics_damBreak2DRefined_fewerParticles PROPERTIES
+  FIXTURES_REQUIRED "physics_damBreak2DRefined;physics_damBreak2D")
+sph_case_check(physics_damBreak2DRefined_mass physics_damBreak2DRefined physics
+  $<TARGET_FILE:sphCheck> massVR ${W}/physics_damBreak2DRefined)
+sph_case_check(physics_damBreak2DRefined_inside physics_damBreak2DRefined physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_damBreak2DRefined 0 0 4 4)
+# integration: the tutorial end to end at its own dp for 0.2 s (before the front reaches the
+# region: the run without splits), and ParaView loads what it wrote
+sph_case_run(tutorial_damBreak2DRefined integration ${T}/damBreak/damBreak2DRefined
+  system/controlDict:endTime=0.2 system/controlDict:writeInterval=0.05)
+sph_case_check(tutorial_damBreak2DRefined_pvd tutorial_damBreak2DRefined integration python3 ${PVD_CHECK} ${W}/tutorial_damBreak2DRefined)
+
 # ---- forces with INTEGRAL walls (issue #6, docs/postprocessing.md "forces"): the settled tank of
 # physics_integralTank2D (0.5 m of water in a 0.6 m tank, dp 0.02, h/dp 4, 2 s; about 35 s on one
 # thread), the three forces functions sampled by sphFoam every 0.01 s. At 2 s the whole tank and its
@@ -298,6 +326,20 @@ sph_case_check(physics_integral_tankForces2D_tankForce physics_integral_tankForc
   ${S}/tankForces.sh --runtime ${W}/physics_integral_tankForces2D 2 tank floor left@0:0.6)
 sph_case_check(physics_integral_tankForces2D_offlineMatch physics_integral_tankForces2D physics
   ${S}/tankForces.sh --offlineMatch ${W}/physics_integral_tankForces2D)
+
+# ---- issue 4's wedge study, small (tutorials/stillWater/wedge2D/Allstudy, scripts/wedge-study.py):
+# dp 0.04, 2 s, the three wall methods, the issue's settings (h/dp 1.3, alpha 0.01, no density
+# diffusion). Checks: every run reaches 2 s (no stability-guard stop), no fluid particle inside
+# a wall (wedge, floor, side walls) for any method, and for DBC the mean relative pressure error
+# |bias| = |sum (p - p_ref)| / sum p_ref below 4 %: the Wendland lattice at h/dp 1.3 recovers only
+# kappa = 0.974 of a pressure gradient, so the column settles 1/kappa - 1 = 2.7 % steeper than
+# hydrostatic (docs/boundary-conditions.md, "Cause 1"), and the remaining 1.3 points are the phase
+# of its acoustic ringing. Measured at 2 s: +2.95 % (DBC). LUST and INTEGRAL get no pressure bound:
+# at these settings they are far off (docs/boundary-conditions.md, "Wedge convergence study").
+# About 15 s of CPU on one thread.
+add_test(NAME physics_wedge2D_study COMMAND ${T}/stillWater/wedge2D/Allstudy --studyDir ${W}/physics_wedge2D_study
+  --dp 0.04 --endTime 2 --writeInterval 1 -- --no-plots --check-inside --check-complete --check bias:0.04:dbc)
+set_tests_properties(physics_wedge2D_study PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}")
 
 # ---- forces: runtime and offline sampling of the same stored run agree at the stored times, for
 # each wall treatment (issue #6). Short runs (a few seconds each on one thread): the three forces
@@ -318,4 +360,44 @@ set_tests_properties(forces_integral_tank2D PROPERTIES LABELS integration ENVIRO
   FIXTURES_SETUP forces_integral_tank2D)
 sph_case_check(forces_integral_tank2D_offlineMatch forces_integral_tank2D integration
   ${S}/tankForces.sh --offlineMatch ${W}/forces_integral_tank2D)
-
+# integration: distanceTo and freeSurface refinement regions through sphFoam (still water, dp 0.05,
+# 0.2 s): the fluid within 0.15 m of the tank's walls and within 0.1 m of the free surface
+# refined (the rows against the walls held by the wall clearance), mass conserved to round-off,
+# fluid inside the tank, and the log reports splits at the initial refinement
+sph_case_run(refinement_regions2D integration ${T}/stillWater/stillWater2D
+  system/preProcessDict:dp=0.05 system/controlDict:endTime=0.2 system/controlDict:writeInterval=0.1
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={walls: {distanceTo: tank, distance: 0.15, level: 1}, top: {freeSurface: true, band: 0.1, level: 1}}"
+  "system/refinementDict:splitting={stencil: square}")
+sph_case_check(refinement_regions2D_mass refinement_regions2D integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_regions2D)
+sph_case_check(refinement_regions2D_inside refinement_regions2D integration
+  $<TARGET_FILE:sphCheck> inside ${W}/refinement_regions2D 0 0 2 2)
+sph_case_check(refinement_regions2D_split refinement_regions2D integration
+  grep -E "Initial refinement: [1-9][0-9]* split" ${W}/refinement_regions2D/log.sphFoam)
+# restart with distanceTo and freeSurface regions is bit-identical (the regions are evaluated from
+# the current particles only)
+add_test(NAME restart_refinement_regions COMMAND ${S}/restart.sh ${W}/restart_refinement_regions ${T}/stillWater/stillWater2D 0.1 0.2
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={walls: {distanceTo: tank, distance: 0.15, level: 1}, top: {freeSurface: true, band: 0.1, level: 1}}"
+  "system/refinementDict:splitting={stencil: square}")
+set_tests_properties(restart_refinement_regions PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+# ---- forces on a body (issue #6): a fixed 0.4 x 0.4 m body fully submerged in the stillWater2D
+# tank, DBC, dp 0.025, 2 s (about a minute on one thread; tests/cases/data/bodyForces2D). The
+# mean vertical force over 1..2 s against Archimedes' rho0 g V: tolerance 6 % = the tank's DBC
+# face error (up to 1.5 %, left wall) on the top and bottom face forces taken with opposite
+# signs, 1.5 % x (d_top + d_bottom) / (d_bottom - d_top) = 1.5 % x 1.6 / 0.4 (measured +3.4 %;
+# +4.8 % at dp 0.05). Tank + body carry the fluid weight (2 %, as the tank tests); runtime and
+# offline rows identical; with LUST and INTEGRAL a body is refused (input error).
+sph_case_run(physics_bodyForces2D physics ${S}/data/bodyForces2D)
+sph_case_check(physics_bodyForces2D_buoyancy physics_bodyForces2D physics
+  ${S}/bodyForces.sh --buoyancy ${W}/physics_bodyForces2D 0.06 1)
+sph_case_check(physics_bodyForces2D_total physics_bodyForces2D physics
+  $<TARGET_FILE:sphCheck> tankForce ${W}/physics_bodyForces2D 2 ${W}/physics_bodyForces2D/postProcessing/allForces/0/forces.csv 0.02)
+sph_case_check(physics_bodyForces2D_offlineMatch physics_bodyForces2D physics
+  ${S}/bodyForces.sh --offlineMatch ${W}/physics_bodyForces2D)
+foreach(b lust integral)
+  add_test(NAME forces_body_${b}_refused COMMAND ${S}/bodyForces.sh --refused ${W}/forces_body_${b}_refused ${S}/data/bodyForces2D ${b})
+  set_tests_properties(forces_body_${b}_refused PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+endforeach()
