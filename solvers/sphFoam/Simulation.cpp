@@ -143,7 +143,7 @@ public:
             const fs::path be = s.caseDir / "constant" / "boundaryElements";
             if (!fs::exists(be))
                 throw RunError(be.string() + " is missing: boundary integral needs the wall boundary elements (re-run sphPreProcess)");
-            // gamma exactly every 10 evaluations in 2-D, every 20 in 3-D (7.5 us per pair),
+            // gamma exactly every 10 evaluations in 2-D, every 20 in 3-D (the exact gamma costs more than a transport step),
             // transported in between (error 5e-5 over 60 steps: IntegralBoundaryTest)
             // (boundary/IntegralBoundary.h, docs/boundary-conditions.md "INTEGRAL").
             solver_->setIntegralWalls(readBoundaryElements<D>(be), s.schemes, s.physics.viscosity, D == 2 ? 10 : 20, dp);
