@@ -17,6 +17,7 @@
 #include "boundary/WallModes.h"
 #include "core/ParticleSet.h"
 #include "neighbours/CellGrid.h"
+#include "neighbours/CellStrips.h"
 #include "physics/PairContext.h"
 #include "physics/PhysicsParameters.h"
 
@@ -107,11 +108,9 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     constexpr int kMaxRanges = 64;
     if (grid.maxForwardRanges() > kMaxRanges) throw std::logic_error("evaluateForces: too many cells per search radius");
     const std::uint32_t* cellStart = grid.cellStart().data();
-    const int k = grid.cellsPerRadius();
-    const int layers = grid.cellsPerAxis()[D - 1];
-    const std::int64_t layerCells = grid.layerCells();
-    const int strips = (layers + k - 1) / k;
-    auto firstCell = [&](int s) { return std::int64_t(std::min(s * k, layers)) * layerCells; };
+    const CellStrips<D> stripSet(grid);
+    const int strips = stripSet.count();
+    auto firstCell = [&](int s) { return stripSet.firstCell(s); };
     const Real selfR2 = Real(1e-18) * support2;  // exactly coincident particles carry no gradient
 
     Real maxMu = 0, maxAcc2 = 0, maxC = 0;
@@ -230,24 +229,9 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
 
 #pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
     {
-        // even strips (each clears itself and the next one first: nobody else writes there now)
-#pragma omp for schedule(dynamic, 1)
-        for (int q = 0; q < (strips + 1) / 2; ++q) {
-            const int s = 2 * q;
-            zeroStrip(s);
-            if (s + 1 < strips) zeroStrip(s + 1);
-            maxMu = std::max(maxMu, pairsOfStrip(s));
-        }
-        // odd strips t, each finishing t and t + 1 (t = -1 finishes strip 0)
-#pragma omp for schedule(dynamic, 1)
-        for (int q = 0; q <= strips / 2; ++q) {
-            const int t = 2 * q - 1;
-            if (t >= 0) {
-                maxMu = std::max(maxMu, pairsOfStrip(t));
-                finishStrip(t, maxMu, maxAcc2, maxC);
-            }
-            if (t + 1 < strips) finishStrip(t + 1, maxMu, maxAcc2, maxC);
-        }
+        runCellStrips(
+            strips, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
+            [&](int s) { finishStrip(s, maxMu, maxAcc2, maxC); });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

@@ -14,6 +14,7 @@
 // into the INTEGRAL force models (physics/ForceModelIntegral*.cpp).
 
 #include "boundary/IntegralBoundary.h"
+#include "neighbours/CellStrips.h"
 #include "physics/ForceEvaluation.h"
 
 #include <algorithm>
@@ -64,11 +65,9 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     if (grid.maxForwardRanges() > kMaxRanges)
         throw std::logic_error("evaluateForcesIntegral: too many cells per search radius");
     const std::uint32_t* cellStart = grid.cellStart().data();
-    const int k = grid.cellsPerRadius();
-    const int layers = grid.cellsPerAxis()[D - 1];
-    const std::int64_t layerCells = grid.layerCells();
-    const int strips = (layers + k - 1) / k;
-    auto firstCell = [&](int s) { return std::int64_t(std::min(s * k, layers)) * layerCells; };
+    const CellStrips<D> stripSet(grid);
+    const int strips = stripSet.count();
+    auto firstCell = [&](int s) { return stripSet.firstCell(s); };
     const Real selfR2 = Real(1e-18) * support2;   // exactly coincident particles carry no gradient
 
     Real maxMu = 0, maxAcc2 = 0, maxC = 0;
@@ -167,22 +166,9 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
 
 #pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
     {
-#pragma omp for schedule(dynamic, 1)
-        for (int q = 0; q < (strips + 1) / 2; ++q) {
-            const int s = 2 * q;
-            zeroStrip(s);
-            if (s + 1 < strips) zeroStrip(s + 1);
-            maxMu = std::max(maxMu, pairsOfStrip(s));
-        }
-#pragma omp for schedule(dynamic, 1)
-        for (int q = 0; q <= strips / 2; ++q) {
-            const int t = 2 * q - 1;
-            if (t >= 0) {
-                maxMu = std::max(maxMu, pairsOfStrip(t));
-                finishStrip(t, maxAcc2, maxC);
-            }
-            if (t + 1 < strips) finishStrip(t + 1, maxAcc2, maxC);
-        }
+        runCellStrips(
+            strips, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
+            [&](int s) { finishStrip(s, maxAcc2, maxC); });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);
