@@ -1,5 +1,6 @@
 #include "integration/FluidSolver.h"
 
+#include "neighbours/CellStrips.h"
 #include "physics/ForceModelIntegral.h"
 #include "physics/ForceModelVariableH.h"
 
@@ -103,12 +104,28 @@ static void gatherInRegion(std::vector<T>& a, std::vector<T>& scratch, const std
 
 template <int D>
 void FluidSolver<D>::sortByCell() {
-    grid_.sort(P_.x, perm_);
+    // The strips of the pair loop run along the axis the fluid spans most (CellStrips.h).
+    Vec<D> lo = Vec<D>::zero(), hi = Vec<D>::zero();
+    bool any = false;
+    Real vmax2 = 0;
+    for (std::size_t i = 0; i < P_.size(); ++i) {
+        vmax2 = std::max(vmax2, norm2(P_.v[i]));
+        if (P_.type[i] != fluidType) continue;
+        for (int a = 0; a < D; ++a) {
+            lo[a] = any ? std::min(lo[a], P_.x[i][a]) : P_.x[i][a];
+            hi[a] = any ? std::max(hi[a], P_.x[i][a]) : P_.x[i][a];
+        }
+        any = true;
+    }
+    maxSpeedAtSort_ = std::sqrt(vmax2);
+    const int axis = bestStripAxis(grid_, lo, hi);
+    if (axis != grid_.slowAxis()) grid_.setSlowAxis(axis);
+    // The cells go to the id scratch until the id gather needs it; the fluid cells are marked
+    // from them before the gather (DBC wall particles with no fluid around skip the pair loop).
+    grid_.sort(P_.x, perm_, scratchId_);
+    grid_.markCellsOf(scratchId_, [&](std::size_t i) { return P_.type[i] == fluidType; });
     const bool verlet = !vPrev_.empty();
     const bool midStep = xStart_.size() == P_.size();   // a re-sort in the middle of a step
-    Real vmax2 = 0;
-    for (const auto& v : P_.v) vmax2 = std::max(vmax2, norm2(v));
-    maxSpeedAtSort_ = std::sqrt(vmax2);
     // Between steps the start-of-step arrays are free: they serve as the gather scratch, so
     // only a re-sort in the middle of a step needs scratch of its own.
     std::vector<Vec<D>>& sv = midStep ? scratchVec_ : xStart_;
@@ -137,8 +154,6 @@ void FluidSolver<D>::sortByCell() {
         xStart_.clear();   // scratch contents only; no step in progress
         rhoStart_.clear();
     }
-    // Cells holding fluid: DBC wall particles with none around them skip the pair loop.
-    grid_.markCells(P_.x, [&](std::size_t i) { return P_.type[i] == fluidType; });
 }
 
 template <int D>

@@ -26,6 +26,9 @@ public:
     // particle that goes to position k, and cellStart() is valid for the sorted order.
     // Every position must lie inside [lo, hi] (the caller excludes the others first).
     void sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm);
+    // The same, keeping each particle's cell (unsorted order) in `cells`, a scratch array the
+    // caller owns: the cell is computed once instead of twice, and markCellsOf() can use it.
+    void sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm, std::vector<std::int64_t>& cells);
 
     Real cellSize() const { return cellSize_; }
     int cellsPerRadius() const { return k_; }
@@ -33,10 +36,23 @@ public:
     const int* cellsPerAxis() const { return n_; }
     const std::vector<std::uint32_t>& cellStart() const { return start_; }
 
-    SPH_HOST_DEVICE int coord(const Vec<D>& x, int axis) const {
-        int c = static_cast<int>((x[axis] - lo_[axis]) * invCell_);
+    // Cell axes are the grid's own (cells numbered with axis 0 fastest); grid axis a holds the
+    // position component component(a), by default a itself (setSlowAxis).
+    SPH_HOST_DEVICE int coord(const Vec<D>& x, int axis) const { return coordOf(x[comp_[axis]], axis); }
+    // The cell coordinate along grid axis `axis` of the position component value `value`.
+    SPH_HOST_DEVICE int coordOf(Real value, int axis) const {
+        int c = static_cast<int>((value - lo_[axis]) * invCell_);
         return c < 0 ? 0 : (c >= n_[axis] ? n_[axis] - 1 : c);
     }
+    int component(int axis) const { return comp_[axis]; }
+
+    // Makes position component `axis` the grid's last (slowest) axis, the others keeping their
+    // order: the single-evaluation pair loops cut the domain into strips along the last axis
+    // (CellStrips.h), and two threads share the work of a scene evenly only if it spans many
+    // strips. Renumbers the cells; call before sort(). Same cells, same pairs: only the order
+    // of particles and pairs, and so the round-off, changes.
+    void setSlowAxis(int axis);
+    int slowAxis() const { return comp_[D - 1]; }
 
     std::int64_t cellOf(const Vec<D>& x) const {
         std::int64_t c = coord(x, D - 1);
@@ -60,6 +76,13 @@ public:
         marked_.assign(static_cast<std::size_t>(nCells_), 0);
         for (std::size_t i = 0; i < x.size(); ++i)
             if (keep(i)) marked_[static_cast<std::size_t>(cellOf(x[i]))] = 1;
+    }
+    // markCells from the cells that sort(x, perm, cells) kept: keep(index) in the unsorted order.
+    template <class Keep>
+    void markCellsOf(const std::vector<std::int64_t>& cells, Keep keep) {
+        marked_.assign(static_cast<std::size_t>(nCells_), 0);
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            if (keep(i)) marked_[static_cast<std::size_t>(cells[i])] = 1;
     }
     bool anyMarkedNear(const Vec<D>& x) const {
         if (marked_.empty()) return true;  // nothing marked yet: assume every cell may matter
@@ -163,7 +186,10 @@ private:
     }
 
     std::vector<std::uint8_t> marked_;
-    Vec<D> lo_{};
+    Vec<D> loPhysical_{};
+    int nPhysical_[D] = {};
+    int comp_[D] = {};                   // position component of each grid axis
+    Real lo_[D] = {};                    // lower corner along each grid axis
     Real cellSize_ = 0, invCell_ = 0;
     int k_ = 1;
     int n_[D] = {};

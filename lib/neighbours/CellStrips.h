@@ -1,6 +1,6 @@
 #pragma once
 // The race-free schedule of the single-evaluation pair loops (physics/ForceEvaluation.h,
-// physics/ForceEvaluationIntegral.h): strips of cell layers of the last axis, each one search
+// physics/ForceEvaluationIntegral.h): strips of cell layers of the grid's last axis, each one search
 // radius (cellsPerRadius layers) thick. A pair found from a particle of strip s through its
 // forward half-stencil (CellGrid::forwardRanges) has its partner in strip s or s + 1, so the
 // even strips can run concurrently, then the odd ones; inside a strip the order is fixed, so
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 namespace sph {
 
@@ -31,27 +32,64 @@ private:
     int count_;
 };
 
+// The position component that makes the best strip axis for work spread over the box
+// [lo, hi] (the fluid's bounding box): the one it spans the most strips along, so that each
+// phase of runCellStrips has many tasks for the threads to share (a dam break starts tall and
+// ends flat: strips along the vertical leave two threads with three or four tasks per phase by
+// then). Ties go to the last component. A function of the box alone, so a restarted run
+// chooses as the uninterrupted one did.
+template <int D>
+int bestStripAxis(const CellGrid<D>& grid, const Vec<D>& lo, const Vec<D>& hi) {
+    const Real stripWidth = grid.cellsPerRadius() * grid.cellSize();
+    int best = D - 1;
+    long bestStrips = -1;
+    for (int a = D - 1; a >= 0; --a) {
+        const long n = hi[a] > lo[a] ? static_cast<long>((hi[a] - lo[a]) / stripWidth) : 0;
+        if (n > bestStrips) {
+            bestStrips = n;
+            best = a;
+        }
+    }
+    return best;
+}
+
 // The three phases of a single-evaluation loop over `strips` strips. Call it inside an
 // `omp parallel` region (its loops are orphaned `omp for` work-sharing loops), with lambdas
 // made inside that region so that they update the threads' own reduction variables:
 //   zero(s):   clear the sums of strip s's particles;
 //   pairs(s):  add each pair found from strip s to both of its particles;
-//   finish(s): complete strip s's particles, once strips s and s - 1 have added their pairs.
+//   finish(s): complete strip s's particles, once strips s and s - 1 have added their pairs;
+//   cost(s):   an estimate of the work of pairs(s) (its particle count).
 // An even strip clears itself and the next strip before its pairs: in that phase no other
-// task writes to either.
-template <class Zero, class Pairs, class Finish>
-void runCellStrips(int strips, Zero&& zero, Pairs&& pairs, Finish&& finish) {
+// task writes to either. Inside a phase the tasks write to disjoint strips, so the order they
+// run in does not change any sum: the costliest go first (longest-processing-time order), so
+// that the threads finish a phase together instead of one waiting for the other's last strip.
+template <class Zero, class Pairs, class Finish, class Cost>
+void runCellStrips(int strips, Zero&& zero, Pairs&& pairs, Finish&& finish, Cost&& cost) {
+    const int nEven = (strips + 1) / 2, nOdd = strips / 2 + 1;
+    // every thread builds the same order (no synchronisation needed; a few hundred strips at most)
+    std::vector<int> even(static_cast<std::size_t>(nEven)), odd(static_cast<std::size_t>(nOdd));
+    std::vector<long long> costOf(static_cast<std::size_t>(strips) + 1);
+    for (int s = 0; s < strips; ++s) costOf[static_cast<std::size_t>(s)] = static_cast<long long>(cost(s));
+    costOf[static_cast<std::size_t>(strips)] = 0;
+    auto byCost = [&](std::vector<int>& order, int first) {   // strips first, first + 2, ...
+        for (std::size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
+        auto c = [&](int q) { const int s = first + 2 * q; return s >= 0 && s < strips ? costOf[static_cast<std::size_t>(s)] : 0LL; };
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return c(a) > c(b); });
+    };
+    byCost(even, 0);
+    byCost(odd, -1);
 #pragma omp for schedule(dynamic, 1)
-    for (int q = 0; q < (strips + 1) / 2; ++q) {
-        const int s = 2 * q;
+    for (int k = 0; k < nEven; ++k) {
+        const int s = 2 * even[static_cast<std::size_t>(k)];
         zero(s);
         if (s + 1 < strips) zero(s + 1);
         pairs(s);
     }
     // odd strips t, each finishing t and t + 1 (t = -1 finishes strip 0)
 #pragma omp for schedule(dynamic, 1)
-    for (int q = 0; q <= strips / 2; ++q) {
-        const int t = 2 * q - 1;
+    for (int k = 0; k < nOdd; ++k) {
+        const int t = 2 * odd[static_cast<std::size_t>(k)] - 1;
         if (t >= 0) {
             pairs(t);
             finish(t);

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace sph {
@@ -176,17 +177,27 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
                     }
                     nb = 0;
                 };
-                for (int r = 0; r < nr; ++r) {
-                    const std::uint32_t jb = r == 0 ? i + 1 : rb[r];
-                    for (std::uint32_t j = jb; j < re[r]; ++j) {
-                        const Real r2 = norm2(xi - x[j]);
-                        batch[nb] = j;
-                        batchR2[nb] = r2;
-                        // DBC: wall-wall pairs carry nothing; LUST: no wall particle is a neighbour
-                        nb += (r2 < support2) & (r2 > selfR2) & ((iFluid & !inertWalls) | (type[j] == fluid));
-                        if (nb == kBatch) interact();
+                // DBC: wall-wall pairs carry nothing; LUST: no wall particle is a neighbour. A DBC
+                // fluid particle takes every partner, so its scan does not read the types.
+                auto scan = [&](auto partnerMustBeFluid) SPH_ALWAYS_INLINE {
+                    const Real s2 = support2, self2 = selfR2;   // in registers, not reloaded
+                    for (int r = 0; r < nr; ++r) {
+                        const std::uint32_t je = re[r];
+                        for (std::uint32_t j = r == 0 ? i + 1 : rb[r]; j < je; ++j) {
+                            const Real r2 = norm2(xi - x[j]);
+                            batch[nb] = j;
+                            batchR2[nb] = r2;
+                            bool take = (r2 < s2) & (r2 > self2);
+                            if constexpr (decltype(partnerMustBeFluid)::value) take &= type[j] == fluid;
+                            nb += take;
+                            if (nb == kBatch) interact();
+                        }
                     }
-                }
+                };
+                if (iFluid && !inertWalls)
+                    scan(std::false_type{});
+                else
+                    scan(std::true_type{});
                 interact();
                 acc[i] += accI;
                 drho[i] += drhoI;
@@ -231,7 +242,8 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     {
         runCellStrips(
             strips, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
-            [&](int s) { finishStrip(s, maxMu, maxAcc2, maxC); });
+            [&](int s) { finishStrip(s, maxMu, maxAcc2, maxC); },
+            [&](int s) { return cellStart[firstCell(s + 1)] - cellStart[firstCell(s)]; });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

@@ -168,7 +168,8 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     {
         runCellStrips(
             strips, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
-            [&](int s) { finishStrip(s, maxAcc2, maxC); });
+            [&](int s) { finishStrip(s, maxAcc2, maxC); },
+            [&](int s) { return cellStart[firstCell(s + 1)] - cellStart[firstCell(s)]; });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

@@ -120,11 +120,9 @@ inline void forEachRangeWithin(const CellGrid<D>& g, const Vec<D>& xi, Real R, F
     int lo[D], hi[D];
     for (int a = 0; a < D; ++a) {
         const int c = g.coord(xi, a);
-        Vec<D> xm = xi, xp = xi;
-        xm[a] -= R;
-        xp[a] += R;
-        lo[a] = std::max(g.coord(xm, a), c - k);
-        hi[a] = std::min(g.coord(xp, a), c + k);
+        const Real xa = xi[g.component(a)];   // a is a grid axis (CellGrid::setSlowAxis)
+        lo[a] = std::max(g.coordOf(xa - R, a), c - k);
+        hi[a] = std::min(g.coordOf(xa + R, a), c + k);
     }
     if constexpr (D == 2) {
         for (int y = lo[1]; y <= hi[1]; ++y) {

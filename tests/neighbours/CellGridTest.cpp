@@ -1,5 +1,6 @@
 // The cell-linked list finds exactly the pairs a brute-force search finds.
 #include "neighbours/CellGrid.h"
+#include "neighbours/CellStrips.h"
 
 #include <gtest/gtest.h>
 
@@ -56,7 +57,7 @@ void checkAgainstBruteForce(int n, double support, unsigned seed, int cellsPerRa
 // physics/ForceEvaluation.h) holds every pair i < j closer than the radius exactly once, taken
 // from i's own cell, and no j <= i.
 template <int D>
-void checkForwardRanges(int n, double support, unsigned seed, int cellsPerRadius) {
+void checkForwardRanges(int n, double support, unsigned seed, int cellsPerRadius, int slowAxis = D - 1) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
     Vec<D> lo, hi;
@@ -69,6 +70,10 @@ void checkForwardRanges(int n, double support, unsigned seed, int cellsPerRadius
         for (int k = 0; k < D; ++k) p[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
     CellGrid<D> grid;
     grid.setup(lo, hi, support, cellsPerRadius);
+    grid.setSlowAxis(slowAxis);
+    ASSERT_EQ(grid.slowAxis(), slowAxis);
+    grid.setSlowAxis(slowAxis);
+    ASSERT_EQ(grid.slowAxis(), slowAxis);
     std::vector<std::uint32_t> perm;
     grid.sort(x, perm);
     std::vector<Vec<D>> xs(n);
@@ -99,6 +104,44 @@ TEST(CellGrid, ForwardRangesHoldEachPairOnce2D) { checkForwardRanges<2>(3000, 0.
 TEST(CellGrid, ForwardRangesHoldEachPairOnceHalfCells2D) { checkForwardRanges<2>(3000, 0.05, 6, 2); }
 TEST(CellGrid, ForwardRangesHoldEachPairOnce3D) { checkForwardRanges<3>(4000, 0.09, 7, 1); }
 TEST(CellGrid, ForwardRangesHoldEachPairOnceHalfCells3D) { checkForwardRanges<3>(4000, 0.09, 8, 2); }
+
+// With another position component as the slow axis (the strips of the pair loop run along the
+// axis the fluid spans most: CellGrid::setSlowAxis, bestStripAxis) the pairs are the same.
+TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisX2D) { checkForwardRanges<2>(3000, 0.05, 9, 2, 0); }
+TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisX3D) { checkForwardRanges<3>(4000, 0.09, 10, 2, 0); }
+TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisY3D) { checkForwardRanges<3>(4000, 0.09, 11, 1, 1); }
+
+// The slow axis is the one the box spans the most strips (k cells) along; ties go to the last.
+TEST(CellGrid, BestStripAxisIsTheLongestExtent) {
+    CellGrid<3> grid;
+    grid.setup(Vec3{0, 0, 0}, Vec3{4, 2, 1}, 0.1, 2);   // strips 0.1 wide
+    EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{3.2, 1, 0.55}), 0);  // a SPHERIC 2-like tank
+    EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{0.5, 1.5, 0.9}), 1);
+    EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{0.5, 0.5, 0.5}), 2);  // tie: last axis
+    grid.setSlowAxis(0);
+    EXPECT_EQ(grid.component(2), 0);
+    EXPECT_EQ(grid.component(0), 1);
+    EXPECT_EQ(grid.component(1), 2);
+    EXPECT_EQ(grid.cellsPerAxis()[2], 80);   // the x cells, now the last grid axis
+}
+
+// sort() with a cell scratch gives the same order as without and keeps each particle's cell.
+TEST(CellGrid, SortKeepingCellsMatchesPlainSort) {
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec2> x(2000);
+    for (auto& p : x) p = Vec2{u(rng), u(rng)};
+    CellGrid<2> grid;
+    grid.setup(Vec2{0, 0}, Vec2{1, 1}, 0.05, 2);
+    grid.setSlowAxis(0);
+    std::vector<std::uint32_t> a, b;
+    std::vector<std::int64_t> cells;
+    grid.sort(x, a);
+    grid.sort(x, b, cells);
+    EXPECT_EQ(a, b);
+    ASSERT_EQ(cells.size(), x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) ASSERT_EQ(cells[i], grid.cellOf(x[i]));
+}
 
 TEST(CellGrid, MatchesBruteForce2D) { checkAgainstBruteForce<2>(3000, 0.05, 1); }
 TEST(CellGrid, MatchesBruteForce3D) { checkAgainstBruteForce<3>(4000, 0.09, 2); }
