@@ -15,12 +15,15 @@ namespace sph {
 
 namespace {
 
-// The light per-particle loops (gather, equation of state, time-scheme updates) run on one
-// thread below this many particles: they cost a few ns per particle, less than waking the
-// other threads, and on a busy machine each parallel region's barrier waits for a thread the
-// scheduler has parked (a 7k-particle dam break spent 40 % of its time in the sort that way).
-// The pair loop, which dominates, is always parallel.
-constexpr std::size_t kParallelMin = 50000;
+// The cell sort's gathers (about ten arrays, each an `omp for` with its barriers) run on one
+// thread below kParallelGatherMin particles: on a busy machine each barrier waits for a thread
+// the scheduler has parked (a 7k-particle dam break spent 40 % of its time in the sort that
+// way). The other light loops (equation of state, time-scheme updates) are one loop and one
+// barrier each: parallel from kParallelMin, where, on a quiet machine, they save more than
+// waking the other threads costs (the PySPH dam break, 3.5k particles, 2 threads: -7 % wall
+// time, docs/performance.md). The pair loop, which dominates, is always parallel.
+constexpr std::size_t kParallelGatherMin = 50000;
+constexpr std::size_t kParallelMin = 2000;
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
@@ -130,7 +133,7 @@ void FluidSolver<D>::sortByCell() {
     // only a re-sort in the middle of a step needs scratch of its own.
     std::vector<Vec<D>>& sv = midStep ? scratchVec_ : xStart_;
     std::vector<Real>& sr = midStep ? scratchReal_ : rhoStart_;
-#pragma omp parallel if (P_.size() >= kParallelMin)
+#pragma omp parallel if (P_.size() >= kParallelGatherMin)
     {
         gatherInRegion(P_.x, sv, perm_);
         gatherInRegion(P_.v, sv, perm_);
@@ -222,9 +225,14 @@ Real FluidSolver<D>::prepareStep() {
 template <int D>
 void FluidSolver<D>::advance(Real dt) {
     const auto t0 = Clock::now();
+    // The start of the step, for the guard's last good state (restoreStepStart) and the
+    // symplectic corrector. Verlet keeps v^n and rho^n in vPrev_ and rhoPrev_ anyway, so it
+    // copies the positions only.
     xStart_ = P_.x;
-    vStart_ = P_.v;
-    rhoStart_ = P_.rho;
+    if (scheme_ == TimeScheme::symplectic) {
+        vStart_ = P_.v;
+        rhoStart_ = P_.rho;
+    }
     if (scheme_ == TimeScheme::symplectic)
         advanceSymplectic(dt);
     else
@@ -390,10 +398,22 @@ AdaptCounts FluidSolver<D>::adapt(Real t) {
 
 template <int D>
 void FluidSolver<D>::restoreStepStart() {
-    if (xStart_.size() != P_.size()) return;
+    const std::size_t n = P_.size();
+    if (xStart_.size() != n) return;
+    if (scheme_ == TimeScheme::symplectic) {
+        P_.x = xStart_;
+        P_.v = vStart_;
+        P_.rho = rhoStart_;
+        return;
+    }
+    // Verlet: advanceVerlet left v^n (fluid) and rho^n (all) in vPrev_ and rhoPrev_; wall
+    // velocities are not integrated.
+    if (vPrev_.size() != n) return;
     P_.x = xStart_;
-    P_.v = vStart_;
-    P_.rho = rhoStart_;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (P_.type[i] == fluidType) P_.v[i] = vPrev_[i];
+        P_.rho[i] = rhoPrev_[i];
+    }
 }
 
 template class FluidSolver<2>;

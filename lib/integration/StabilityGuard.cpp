@@ -11,7 +11,7 @@ std::optional<GuardFailure> checkParticles(const ParticleSet<D>& p, Real rho0, c
     const Real lo = g.rhoMinRatio * rho0, hi = g.rhoMaxRatio * rho0;
     // Parallel scan for the lowest failing index keeps the verdict independent of threads.
     std::size_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= 50000)  // cheap: see FluidSolver.cpp
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= 2000)  // one loop: kParallelMin, FluidSolver.cpp
     for (std::size_t i = 0; i < n; ++i) {
         const bool finite = isFinite(p.x[i]) && isFinite(p.v[i]) && std::isfinite(p.rho[i]);
         if (!finite || p.rho[i] < lo || p.rho[i] > hi) first = std::min(first, i);
