@@ -58,6 +58,10 @@ void LustBoundary<D>::build(const ParticleSet<D>& P, const BoundaryParticleData<
     in_.invGamma = 1 / prm.gamma;
     in_.B = prm.B;
     in_.gravity = prm.gravity;
+    // the walls are fixed: which stencil points of a lattice node lie in the solid is listed
+    // once here instead of interpolated every step (boundary/LustKeptStencil.h)
+    kept_.build(field_, stencil_, in_.anchor, dp, a, b, in_.nearWall);
+    in_.kept = &kept_;
 }
 
 template <int D>

@@ -5,6 +5,7 @@
 // table (boundary/LustStencil.h), and each particle's acceleration from its fictitious
 // particles at the last force evaluation, from which the force on the walls follows.
 
+#include "boundary/LustKeptStencil.h"
 #include "boundary/LustStencil.h"
 #include "boundary/WallDistanceField.h"
 #include "boundary/WallModes.h"
@@ -30,6 +31,8 @@ public:
 
     const WallDistanceField<D>& field() const { return field_; }
     const LustStencil<D>& stencil() const { return stencil_; }
+    // the stencil's solid offsets per lattice node (boundary/LustKeptStencil.h)
+    const LustKeptStencil<D>& keptStencil() const { return kept_; }
     // dv_i/dt of each particle from its fictitious particles at the last evaluation (zero for
     // wall particles and fluid particles away from walls), in the solver's current order.
     const std::vector<Vec<D>>& wallAcceleration() const { return wallAcc_; }
@@ -47,6 +50,7 @@ public:
 private:
     WallDistanceField<D> field_;
     LustStencil<D> stencil_;
+    LustKeptStencil<D> kept_;
     LustInput<D> in_;
     std::vector<Vec<D>> wallAcc_;
     Real support_ = 0;

@@ -24,11 +24,13 @@
 // which the Fourtakas term does not diffuse anyway, and a Molteni term would only pull i
 // towards a value derived from i itself.
 
+#include "boundary/LustKeptStencil.h"
 #include "boundary/WallModes.h"
 #include "physics/PairContext.h"
 #include "physics/TaitEquationOfState.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace sph {
@@ -36,11 +38,21 @@ namespace sph {
 inline constexpr int kLustBatch = 64;
 
 // The centre of i's stencil: the case-lattice point nearest to x_i.
+// m: its lattice coordinates, integer-valued (the key of the table of solid stencil points,
+// boundary/LustKeptStencil.h, which computes the centre of a node the same way).
+template <int D>
+SPH_HOST_DEVICE inline Vec<D> lustCentre(const LustInput<D>& L, const Vec<D>& xi, Real* m) {
+    Vec<D> c;
+    for (int k = 0; k < D; ++k) {
+        m[k] = std::nearbyint((xi[k] - L.anchor[k]) / L.dp);
+        c[k] = L.anchor[k] + L.dp * m[k];
+    }
+    return c;
+}
 template <int D>
 SPH_HOST_DEVICE inline Vec<D> lustCentre(const LustInput<D>& L, const Vec<D>& xi) {
-    Vec<D> c;
-    for (int k = 0; k < D; ++k) c[k] = L.anchor[k] + L.dp * std::nearbyint((xi[k] - L.anchor[k]) / L.dp);
-    return c;
+    Real m[D];
+    return lustCentre(L, xi, m);
 }
 
 // p_k, the hydrostatic continuation of i's pressure to the fictitious point:
@@ -69,6 +81,34 @@ SPH_HOST_DEVICE inline Real lustDensity(const LustInput<D>& L, Real rhoi, Real p
     return rhoi * (1 + u * g * (1 + Real(0.5) * (g - 1) * u * (1 + (g - 2) * u / 3)));
 }
 
+// One kept fictitious particle k of i (x_ik = x_i - x_k, phi_k = phi(x_k) < 0): the pair terms
+// of the header comment.
+template <int D, class Kernel, class Viscosity>
+SPH_HOST_DEVICE inline void addLustPair(const LustInput<D>& L, const Kernel& kernel, const Viscosity& visc,
+                                        const TaitEquationOfState& eos, Real eta2, Real h, const Vec<D>& xik,
+                                        Real phiK, Real invDi, const Vec<D>& vi, Real rhoi, Real pi, Real ci,
+                                        Vec<D>& a, Real& drho, Real& muI) {
+    const Real pk = lustPressure(L, rhoi, pi, xik);
+    const Real rhok = lustDensity(L, rhoi, pi, pk);
+    const Real ck = eos.soundSpeed(rhok);
+    const Real mk = rhok * L.volume;
+    const Vec<D> vk = (phiK * invDi) * vi;   // phi_k < 0: -(d_k/d_i) v_i
+    const Real r2 = norm2(xik);
+    const Real F = kernel.F(std::sqrt(r2));
+    const Vec<D> vik = vi - vk;
+    const Real vDotX = dot(vik, xik);
+    drho += mk * vDotX * F;
+    PairContext<D> c{xik, vik, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rhok, ci, ck, mk};
+    a -= (mk * (pi + pk) / (rhoi * rhok) * F) * xik;
+    visc.addAcceleration(c, a);
+    muI = std::max(muI, std::fabs(h * vDotX * c.invR2Eta2));
+}
+
+// The stencil points are visited in stencil order either way, so the sums are the same to the
+// bit with and without the table: from the table (L.kept, boundary/LustKeptStencil.h), the
+// offsets of i's node that lie in the solid, of which those inside the support are kept and
+// their phi interpolated; for a node the table does not list (or no table), every stencil point
+// is tested against the support and those inside it are interpolated in the distance grid.
 template <int D, class Kernel, class Viscosity>
 SPH_HOST_DEVICE inline void addLustFictitious(const LustInput<D>& L, std::size_t i, const Kernel& kernel,
                                               const Viscosity& visc, const TaitEquationOfState& eos, Real eta2,
@@ -78,44 +118,51 @@ SPH_HOST_DEVICE inline void addLustFictitious(const LustInput<D>& L, std::size_t
     const Real di = L.field->value(xi);
     if (di < L.nearWall) {
         const Real invDi = 1 / std::max(di, L.dMin);
-        const Vec<D> centre = lustCentre(L, xi);
+        Real m[D];
+        const Vec<D> centre = lustCentre(L, xi, m);
+        const typename LustKeptStencil<D>::Span s = L.kept ? L.kept->find(m) : typename LustKeptStencil<D>::Span{};
         int kept[kLustBatch];
-        Real phiK[kLustBatch];
-        for (int q0 = 0; q0 < L.count; q0 += kLustBatch) {
-            const int q1 = std::min(L.count, q0 + kLustBatch);
-            // branch-free compaction, twice: the stencil points inside the support (a distance
-            // test, about half of the table in 3-D), then those of them in the solid (one
-            // interpolation each)
-            int ns = 0;
-            for (int q = q0; q < q1; ++q) {
-                const Real r2 = norm2(xi - (centre + L.offset[q]));
-                kept[ns] = q;
-                ns += (r2 < L.support2) & (r2 > L.selfR2);
+        if (s.mask) {
+            for (int w = 0; w < s.words; ++w) {
+                // the solid offsets of this word of the mask (ascending q) inside the support
+                int ns = 0;
+                for (std::uint64_t bits = s.mask[w]; bits != 0; bits &= bits - 1) {
+                    const int q = 64 * w + std::countr_zero(bits);
+                    const Real r2 = norm2(xi - (centre + L.offset[q]));
+                    kept[ns] = q;
+                    ns += (r2 < L.support2) & (r2 > L.selfR2);
+                }
+                for (int u = 0; u < ns; ++u) {
+                    const int q = kept[u];
+                    const Real phi = L.field->value(centre + L.offset[q]);
+                    addLustPair(L, kernel, visc, eos, eta2, h, xi - (centre + L.offset[q]), phi, invDi, vi, rhoi, pi,
+                                ci, a, drho, muI);
+                }
             }
-            int nk = 0;
-            for (int t = 0; t < ns; ++t) {
-                const int q = kept[t];
-                const Real phi = L.field->value(centre + L.offset[q]);
-                kept[nk] = q;
-                phiK[nk] = phi;
-                nk += phi < 0;
-            }
-            for (int t = 0; t < nk; ++t) {
-                const Vec<D> xik = xi - (centre + L.offset[kept[t]]);
-                const Real pk = lustPressure(L, rhoi, pi, xik);
-                const Real rhok = lustDensity(L, rhoi, pi, pk);
-                const Real ck = eos.soundSpeed(rhok);
-                const Real mk = rhok * L.volume;
-                const Vec<D> vk = (phiK[t] * invDi) * vi;   // phi_k < 0: -(d_k/d_i) v_i
-                const Real r2 = norm2(xik);
-                const Real F = kernel.F(std::sqrt(r2));
-                const Vec<D> vik = vi - vk;
-                const Real vDotX = dot(vik, xik);
-                drho += mk * vDotX * F;
-                PairContext<D> c{xik, vik, r2, 1 / (r2 + eta2), F, vDotX, rhoi, rhok, ci, ck, mk};
-                a -= (mk * (pi + pk) / (rhoi * rhok) * F) * xik;
-                visc.addAcceleration(c, a);
-                muI = std::max(muI, std::fabs(h * vDotX * c.invR2Eta2));
+        } else {
+            Real phiK[kLustBatch];
+            for (int q0 = 0; q0 < L.count; q0 += kLustBatch) {
+                const int q1 = std::min(L.count, q0 + kLustBatch);
+                // branch-free compaction, twice: the stencil points inside the support (a distance
+                // test, about half of the table in 3-D), then those of them in the solid (one
+                // interpolation each)
+                int ns = 0;
+                for (int q = q0; q < q1; ++q) {
+                    const Real r2 = norm2(xi - (centre + L.offset[q]));
+                    kept[ns] = q;
+                    ns += (r2 < L.support2) & (r2 > L.selfR2);
+                }
+                int nk = 0;
+                for (int t = 0; t < ns; ++t) {
+                    const int q = kept[t];
+                    const Real phi = L.field->value(centre + L.offset[q]);
+                    kept[nk] = q;
+                    phiK[nk] = phi;
+                    nk += phi < 0;
+                }
+                for (int t = 0; t < nk; ++t)
+                    addLustPair(L, kernel, visc, eos, eta2, h, xi - (centre + L.offset[kept[t]]), phiK[t], invDi, vi,
+                                rhoi, pi, ci, a, drho, muI);
             }
         }
     }

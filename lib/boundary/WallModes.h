@@ -22,6 +22,9 @@ struct LustWalls {
     static constexpr const char* name = "LUST";
 };
 
+template <int D>
+class LustKeptStencil;   // boundary/LustKeptStencil.h
+
 // What the LUST loop reads besides the particles: the signed-distance grid, the stencil
 // (boundary/LustStencil.h) and its anchor, the constants of the fictitious particles'
 // state, and where it writes each fluid particle's acceleration from its fictitious particles
@@ -31,6 +34,7 @@ struct LustInput {
     const WallDistanceField<D>* field = nullptr;
     const Vec<D>* offset = nullptr;
     int count = 0;
+    const LustKeptStencil<D>* kept = nullptr;   // the stencil's solid offsets per lattice node (null: none)
     Vec<D> anchor{};      // a point of the case lattice (a wall particle's position)
     Real dp = 0;
     Real volume = 0;      // dp^D

@@ -10,7 +10,8 @@
 # Speed is measured, never asserted.
 #
 #   tests/benchmarks/run-integral-cost.sh [BIN] [REPEATS]      BIN defaults to build/bin
-#   (DP2, END2, DP3, END3 in the environment change the cases: defaults 0.05 0.3 0.05 0.05)
+#   (DP2, END2, DP3, END3 in the environment change the cases: defaults 0.05 0.3 0.05 0.05;
+#   MODES="dbc lust" leaves INTEGRAL out, its column then reads 0)
 set -euo pipefail
 here=$(cd "${0%/*}" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -20,6 +21,7 @@ dp2=${DP2:-0.05}
 end2=${END2:-0.3}
 dp3=${DP3:-0.05}
 end3=${END3:-0.05}
+modes=${MODES:-dbc lust integral}
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -57,10 +59,10 @@ printf "%-12s %5s %9s %22s %22s %22s %8s %8s\n" case dp particles "DBC ms/step (
 for spec in "damBreak2D damBreak/damBreak2D $dp2 $end2" "damBreak3D damBreak/damBreak3D $dp3 $end3"; do
     read -r name tut dp end <<< "$spec"
     declare -A best=() steps=()
-    for b in dbc lust integral; do prepare "${name}_$b" "$root/tutorials/$tut" $b "$dp" "$end"; done
+    for b in $modes; do prepare "${name}_$b" "$root/tutorials/$tut" $b "$dp" "$end"; done
     particles=0
     for ((r = 0; r < reps; ++r)); do
-        for b in dbc lust integral; do
+        for b in $modes; do
             read -r s p t < <(run "${name}_$b")
             particles=$p
             ms=$(awk -v t="$t" -v s="$s" 'BEGIN { printf "%.6f", 1000 * t / s }')
@@ -70,8 +72,8 @@ for spec in "damBreak2D damBreak/damBreak2D $dp2 $end2" "damBreak3D damBreak/dam
             steps[$b]=$s
         done
     done
-    awk -v n="$name" -v dp="$dp" -v p="$particles" -v d="${best[dbc]}" -v l="${best[lust]}" -v i="${best[integral]}" \
-        -v sd="${steps[dbc]}" -v sl="${steps[lust]}" -v si="${steps[integral]}" \
+    awk -v n="$name" -v dp="$dp" -v p="$particles" -v d="${best[dbc]}" -v l="${best[lust]}" -v i="${best[integral]:-0}" \
+        -v sd="${steps[dbc]}" -v sl="${steps[lust]}" -v si="${steps[integral]:-0}" \
         'BEGIN { printf "%-12s %5s %9d %14.3f (%5d) %14.3f (%5d) %14.3f (%5d) %7.2fx %7.2fx\n", n, dp, p, d, sd, l, sl, i, si, l / d, i / d }'
     unset best steps
 done

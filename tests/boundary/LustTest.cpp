@@ -2,12 +2,17 @@
 // wall and in a corner (counted by hand below), the fictitious densities, and the pair loop's
 // fictitious sum against the same sum over real particles placed where the fictitious ones are.
 #include "boundary/LustBoundary.h"
+#include "boundary/LustFictitious.h"
+#include "kernels/WendlandC2.h"
+#include "physics/ArtificialViscosity.h"
 #include "physics/ForceModel.h"
 #include "physics/TaitEquationOfState.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 using namespace sph;
@@ -376,6 +381,133 @@ TEST(LustWallForce, MomentumBalance) {
     EXPECT_LT(wall[1], 0);        // the floor is pushed down
     EXPECT_LT(wall[0], 0);        // the left wall is pushed left
     EXPECT_GT(loaded, 12);        // shared out along both walls, not lumped on one particle
+}
+
+// The distance grid's node values against a brute-force build of the same rule (every surface
+// point tested for every node: the nearest valid one within reach, ties to the lower index, the
+// fluid-side filter by testing every wall particle): the bucketed ring search with its early stop
+// gives the same float at every node, so every interpolated phi and every LUST result is
+// unchanged by it. A 3-D box corner on the lattice (many exact ties: the layers share surface
+// points) and the same walls with positions and distances jittered by up to 0.1 dp (no ties,
+// nearest points in every direction).
+template <int D>
+void expectFieldEqualsBruteForce(const std::vector<Vec<D>>& x, const BoundaryParticleData<D>& data, Real L) {
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) lo[k] = -4 * dp, hi[k] = L + dp;
+    const Real cell = 0.5 * dp, reach = 2 * 2.6 * dp + dp, probe = 0.5 * dp;
+    WallDistanceField<D> f;
+    f.build(x, data.normal, data.distance, lo, hi, cell, reach, probe);
+    const std::size_t nw = x.size();
+    std::vector<Vec<D>> s(nw);
+    std::vector<char> valid(nw, 1);
+    for (std::size_t w = 0; w < nw; ++w) s[w] = x[w] + data.distance[w] * data.normal[w];
+    for (std::size_t w = 0; w < nw; ++w) {
+        const Vec<D> q = s[w] + probe * data.normal[w];
+        for (std::size_t u = 0; u < nw; ++u)
+            if (norm2(x[u] - q) < 0.25 * probe * 0.25 * probe) valid[w] = 0;
+    }
+    const int* n = f.nodesPerAxis();
+    int idx[D];
+    for (int k = 0; k < D; ++k) idx[k] = 0;
+    std::size_t nodes = 0, negative = 0, capped = 0;
+    for (;;) {
+        Vec<D> p;
+        for (int k = 0; k < D; ++k) p[k] = lo[k] + Real(idx[k]) * cell;
+        Real best = reach * reach;
+        std::int64_t bw = -1;
+        for (std::size_t w = 0; w < nw; ++w) {
+            if (!valid[w]) continue;
+            const Real d2 = norm2(p - s[w]);
+            if (d2 < best || (d2 == best && bw >= 0 && std::int64_t(w) < bw)) best = d2, bw = std::int64_t(w);
+        }
+        const float ref = bw < 0 ? float(reach) : float(std::clamp(dot(p - s[bw], data.normal[bw]), -reach, reach));
+        ASSERT_EQ(f.node(idx), ref) << "node " << nodes;
+        ++nodes;
+        negative += ref < 0;
+        capped += bw < 0;
+        int k = 0;
+        while (k < D && ++idx[k] >= n[k]) idx[k++] = 0;
+        if (k == D) break;
+    }
+    EXPECT_GT(negative, nodes / 10);   // not vacuous: solid, fluid and capped nodes all present
+    EXPECT_GT(capped, 0u);
+    EXPECT_GT(nodes - negative - capped, nodes / 10);
+}
+
+TEST(LustField, BuildEqualsBruteForce) {
+    {
+        std::vector<Vec3> x;
+        BoundaryParticleData<3> data;
+        tankWalls<3>(0b111, 0.24, x, data);
+        expectFieldEqualsBruteForce<3>(x, data, 0.24);
+        std::uint64_t state = 12345;
+        auto jitter = [&]() {   // uniform in [-0.1 dp, 0.1 dp]
+            state = state * 6364136223846793005ull + 1442695040888963407ull;
+            return (Real((state >> 11) & ((1ull << 53) - 1)) / Real(1ull << 53) - 0.5) * 0.2 * dp;
+        };
+        for (std::size_t w = 0; w < x.size(); ++w) {
+            for (int k = 0; k < 3; ++k) x[w][k] += jitter();
+            data.distance[w] += jitter();
+        }
+        expectFieldEqualsBruteForce<3>(x, data, 0.24);
+    }
+    std::vector<Vec2> x;
+    BoundaryParticleData<2> data;
+    tankWalls<2>(0b11, 0.4, x, data);
+    expectFieldEqualsBruteForce<2>(x, data, 0.4);
+}
+
+// The kept-offset table (boundary/LustKeptStencil.h) gives addLustFictitious the same sums to
+// the bit as the direct selection (every stencil point tested against the support, then
+// interpolated): the same points, with the same phi, in the same order. 3-D box corner, 400
+// particles at random positions from inside the walls (-0.5 dp) to beyond the near-wall band
+// (4 dp), random velocities and densities.
+TEST(LustKept, TableEqualsDirectSelection) {
+    const Real L = 0.2;
+    const auto f = tankField<3>(0b111, L);
+    const auto s = stencil<3>();
+    LustInput<3> direct = input(f, s);
+    direct.volume = dp * dp * dp;
+    direct.nearWall = 2.6 * dp;
+    direct.dMin = 0.25 * dp;
+    Vec3 lo, hi;
+    for (int k = 0; k < 3; ++k) lo[k] = -4 * dp, hi[k] = L + dp;
+    LustKeptStencil<3> table;
+    table.build(f, s, direct.anchor, dp, lo, hi, direct.nearWall);
+    LustInput<3> tabled = direct;
+    tabled.kept = &table;
+    Vec3 out[1];
+    direct.wallAcc = tabled.wallAcc = out;
+    const auto prm = params<3>();
+    const TaitEquationOfState eos{rho0, gammaEos, B, c0};
+    const WendlandC2<3> kernel(prm.h);
+    const ArtificialViscosity visc{prm.alpha, prm.h};
+    std::uint64_t state = 777;
+    auto uniform = [&](Real a, Real b) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return a + (b - a) * Real((state >> 11) & ((1ull << 53) - 1)) / Real(1ull << 53);
+    };
+    int listed = 0, withTerms = 0;
+    for (int t = 0; t < 400; ++t) {
+        const Vec3 xi{uniform(-0.5, 4) * dp, uniform(-0.5, 4) * dp, uniform(-0.5, 4) * dp};
+        const Vec3 vi{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
+        const Real rhoi = uniform(995, 1010), pi = eos.pressure(rhoi), ci = eos.soundSpeed(rhoi);
+        Vec3 a1 = Vec3::zero(), a2 = Vec3::zero();
+        Real dr1 = 0, dr2 = 0, mu1 = 0, mu2 = 0;
+        addLustFictitious<3>(direct, 0, kernel, visc, eos, prm.eta2, prm.h, xi, vi, rhoi, pi, ci, a1, dr1, mu1);
+        addLustFictitious<3>(tabled, 0, kernel, visc, eos, prm.eta2, prm.h, xi, vi, rhoi, pi, ci, a2, dr2, mu2);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(a1[k], a2[k]) << t;
+        EXPECT_EQ(dr1, dr2) << t;
+        EXPECT_EQ(mu1, mu2) << t;
+        Real m[3];
+        lustCentre(direct, xi, m);
+        listed += table.find(m).mask != nullptr;
+        withTerms += norm(a1) > 0;
+    }
+    EXPECT_GT(listed, 390);      // the table path is the one compared (the band reaches 2.6 dp + dp)
+    EXPECT_GT(withTerms, 200);   // and most particles have fictitious terms
+    EXPECT_LT(table.listedCount(), table.nodeCount());
+    EXPECT_GT(table.listedCount(), 0u);
 }
 
 TEST(LustPairLoop, FictitiousSumEqualsRealParticlesArtificial) { checkAgainstRealParticles(ViscosityType::artificial); }
