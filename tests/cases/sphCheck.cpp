@@ -16,6 +16,8 @@
 //   sphCheck hydrostaticVR CASE TIME X TOL SPEEDFRAC as hydrostatic, for variable resolution (2-D)
 //   sphCheck hydrostaticTank CASE TIME TOL SPEEDFRAC XMIN [YMIN] XMAX [YMAX] FLOOR
 //                                                    rows over the tank vs rho g (H - z), H from the volume
+//   sphCheck tankGap CASE TIME XMIN YMIN ZMIN XMAX YMAX MINGAP   3-D box tank: nearest fluid particle
+//                                                    and first-layer gap per wall face, in dp
 //   sphCheck massVR CASE                             total mass equal to round-off in every time folder
 //                                                    while particles split and merge
 //   sphCheck fewerParticles CASE REFERENCE          CASE holds fewer particles (all, and fluid) than
@@ -566,6 +568,85 @@ int massVR(const fs::path& caseDir) {
 }
 
 
+// 3-D tank diagnostics (printed by hydrostaticTank, nothing asserted): each row's signed pressure
+// error split by the distance to the side walls, to tell a wall or corner defect from a bulk one:
+// "interior" farther than 2h from every side wall, "face" within 2h of one, "edge" within 2h of
+// two (a vertical corner of the box).
+void tankRowsByWallDistance(const ParticleSet<3>& P, const StateInfo& info, const double* lo, const double* hi,
+                            double floorZ, double H) {
+    const double rho0 = attr(info, "rho0"), B = attr(info, "B"), gamma = attr(info, "gamma");
+    const double dp = attr(info, "dp"), h = attr(info, "h"), g = 9.81;
+    const int rows = int((H - floorZ) / dp) + 2;
+    std::vector<double> sumP(3 * rows, 0), sumZ(3 * rows, 0);
+    std::vector<int> count(3 * rows, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        int near = 0;
+        for (int k = 0; k < 2; ++k) near += std::min(P.x[i][k] - lo[k], hi[k] - P.x[i][k]) < 2 * h;
+        const int r = std::clamp(int((P.x[i][2] - floorZ) / dp), 0, rows - 1), c = 3 * r + near;
+        sumP[c] += B * (std::pow(P.rho[i] / rho0, gamma) - 1);
+        sumZ[c] += P.x[i][2];
+        ++count[c];
+    }
+    std::printf("  signed error by distance to the side walls (interior > 2h from both, face: one, edge: two)\n");
+    std::printf("  %8s %16s %16s %16s\n", "z [m]", "interior (n)", "face (n)", "edge (n)");
+    for (int r = 0; r < rows; ++r) {
+        const int n = count[3 * r] + count[3 * r + 1] + count[3 * r + 2];
+        if (!n) continue;
+        const double z = (sumZ[3 * r] + sumZ[3 * r + 1] + sumZ[3 * r + 2]) / n;
+        if (z >= H - 2 * h) continue;
+        std::printf("  %8.4f", z);
+        for (int c = 0; c < 3; ++c) {
+            const int m = count[3 * r + c];
+            if (!m) {
+                std::printf(" %16s", "-");
+                continue;
+            }
+            const double zc = sumZ[3 * r + c] / m, ref = rho0 * g * (H - zc);
+            std::printf("   %+7.2f%% (%4d)", 100 * (sumP[3 * r + c] / m - ref) / ref, m);
+        }
+        std::printf("\n");
+    }
+}
+
+// The fluid-wall gap in a settled 3-D box tank (side walls x = XMIN, XMAX, y = YMIN, YMAX, floor
+// z = ZMIN; open top): for each face, the distance of the nearest fluid particle and the gap of
+// the first layer, the mean distance of the particles within dp/2 of the nearest one minus dp/2
+// (where the lattice puts the first layer: 0 when the wall holds the fluid with no extra
+// repulsion or attraction). All in dp. Passes when no fluid particle is nearer a face than
+// MINGAP dp (MINGAP 0: none inside a wall).
+int tankGap(const fs::path& caseDir, const std::string& time, const double* lo, const double* hi, double minGap) {
+    auto L = load<3>(caseDir / time / "state.h5");
+    const auto& P = L.P;
+    const double dp = attr(L.info, "dp");
+    const char* names[5] = {"x min", "x max", "y min", "y max", "floor"};
+    auto distance = [&](std::size_t i, int f) {
+        return f == 4 ? P.x[i][2] - lo[2] : (f % 2 == 0 ? P.x[i][f / 2] - lo[f / 2] : hi[f / 2] - P.x[i][f / 2]);
+    };
+    int failures = 0;
+    std::printf("tankGap: t = %s, step %lld, dp = %g m\n", time.c_str(), (long long)L.info.step, dp);
+    std::printf("  %6s %14s %14s %8s\n", "face", "nearest [dp]", "gap [dp]", "layer n");
+    for (int f = 0; f < 5; ++f) {
+        double nearest = 1e30;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.type[i] == 0) nearest = std::min(nearest, distance(i, f));
+        double sum = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            if (P.type[i] == 0 && distance(i, f) < nearest + 0.5 * dp) {
+                sum += distance(i, f);
+                ++n;
+            }
+        const double gap = sum / n - 0.5 * dp;
+        const bool bad = nearest <= minGap * dp;
+        failures += bad;
+        std::printf("  %6s %14.3f %14.3f %8d%s\n", names[f], nearest / dp, gap / dp, n,
+                    bad ? "  <-- nearer than the limit" : "");
+    }
+    std::printf("  limit: no fluid particle within %.2f dp of a face\n", minGap);
+    return failures ? 1 : 0;
+}
+
 // Hydrostatic pressure in a tank of known horizontal extent (2-D: x in [lo0, hi0]; 3-D: x, y in
 // [lo0, hi0] x [lo1, hi1]) and floor z = FLOOR: the level follows from the fluid volume and the
 // tank's own cross-section, H = FLOOR + sum m/rho / area, so it does not depend on how close the
@@ -602,7 +683,7 @@ int hydrostaticTank(const fs::path& caseDir, const std::string& time, double tol
                 (long long)L.info.step, H);
     std::printf("  %8s %5s %12s %12s %8s\n", "z [m]", "n", "p [Pa]", "rho g(H-z)", "error");
     int failures = 0, checked = 0;
-    double worst = 0;
+    double worst = 0, sumErr = 0;
     for (int k = 0; k < rows; ++k) {
         if (!count[k]) continue;
         const double z = sumZ[k] / count[k], p = sumP[k] / count[k];
@@ -613,11 +694,14 @@ int hydrostaticTank(const fs::path& caseDir, const std::string& time, double tol
         if (err > tol) ++failures;
         std::printf("  %8.4f %5d %12.1f %12.1f %7.2f%%%s\n", z, count[k], p, ref, 100 * err,
                     err > tol ? "  <-- over tolerance" : "");
+        sumErr += err;
     }
+    if constexpr (D == 3) tankRowsByWallDistance(P, L.info, lo, hi, floorZ, H);
     const double vRef = std::sqrt(g * (H - floorZ));
     std::printf("  %d rows: worst pressure error %.2f %% (tolerance %.1f %%); largest fluid speed %.4g m/s = %.3f %% of "
                 "sqrt(g H) (limit %.1f %%)\n",
                 checked, 100 * worst, 100 * tol, vmax, 100 * vmax / vRef, 100 * speedFrac);
+    if constexpr (D == 3) std::printf("  mean row error %.2f %%\n", checked ? 100 * sumErr / checked : 0.0);
     if (vmax > speedFrac * vRef) ++failures;
     return failures || checked < 5 ? 1 : 0;
 }
@@ -678,6 +762,12 @@ int main(int argc, char** argv) {
             const double floorZ = std::stod(argv[argc - 1]);
             return D == 2 ? hydrostaticTank<2>(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), lo, hi, floorZ)
                           : hydrostaticTank<3>(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), lo, hi, floorZ);
+        }
+        if (cmd == "tankGap" && argc == 10) {
+            double lo[3], hi[2];
+            for (int k = 0; k < 3; ++k) lo[k] = std::stod(argv[4 + k]);
+            for (int k = 0; k < 2; ++k) hi[k] = std::stod(argv[7 + k]);
+            return tankGap(argv[2], argv[3], lo, hi, std::stod(argv[9]));
         }
         if (cmd == "mass" && argc == 3) return dimensionOf(argv[2]) == 2 ? mass<2>(argv[2]) : mass<3>(argv[2]);
         if (cmd == "sideThrust" && argc == 6) return sideThrust(argv[2], argv[3], argv[4], std::stod(argv[5]));
