@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace sph {
 
@@ -24,16 +26,26 @@ RefinementRegions<D>::RefinementRegions(const std::vector<RefinementRegion>& reg
             g.distance = r.distance;
             g.first = r.targetFirst;
             g.count = r.targetCount;
+            g.gap = r.surfaceGap;
             g.surface = int(surfaces_.size());
             surfaces_.emplace_back();
             surfaceRegions_.push_back(regions_.size());
+        }
+        if (r.kind == "surface") {
+            // the grid is built by the solver set-up (geometry/SurfaceRegionMask.h): a region
+            // without one is a wiring error, not a user error
+            if (!r.mask || r.mask->dimension != D || r.mask->distance.size() != r.mask->nodes() || r.mask->nodes() == 0)
+                throw std::invalid_argument("RefinementRegions: surface region '" + r.name +
+                                            "' has no signed-distance grid of dimension " + std::to_string(D));
+            g.mask = r.mask;
+            g.distance = r.distance;
         }
         regions_.push_back(g);
     }
 }
 
 template <int D>
-void RefinementRegions<D>::boxAt(std::size_t k, Real t, Vec<D>& lo, Vec<D>& hi) const {
+Vec<D> RefinementRegions<D>::displacement(std::size_t k, Real t) const {
     const Region& g = regions_[k];
     Vec<D> d = Vec<D>::zero();
     if (g.motion.type == RegionMotionType::linear) {
@@ -42,8 +54,22 @@ void RefinementRegions<D>::boxAt(std::size_t k, Real t, Vec<D>& lo, Vec<D>& hi) 
         const Real s = std::sin(2 * std::numbers::pi * g.motion.frequency * t + g.motion.phase) - std::sin(g.motion.phase);
         for (int a = 0; a < D; ++a) d[a] = g.motion.amplitude[a] * s;
     }
-    lo = g.lo + d;
-    hi = g.hi + d;
+    return d;
+}
+
+template <int D>
+void RefinementRegions<D>::boxAt(std::size_t k, Real t, Vec<D>& lo, Vec<D>& hi) const {
+    const Vec<D> d = displacement(k, t);
+    lo = regions_[k].lo + d;
+    hi = regions_[k].hi + d;
+}
+
+template <int D>
+Real RefinementRegions<D>::largestSurfaceMargin() const {
+    Real m = std::numeric_limits<Real>::infinity();
+    for (const Region& g : regions_)
+        if (g.mask) m = std::min(m, Real(g.mask->reach) - g.distance);
+    return m;
 }
 
 template <int D>
@@ -74,7 +100,7 @@ void RefinementRegions<D>::updateSurfaces(const ParticleSet<D>& P, Real maxMargi
         }
         // (targetLevel only asks whether some point is within reach: the memory order of the
         // points, which follows P's, does not change any result.)
-        s.cell = std::max(g.distance + maxMargin, Real(1e-9));
+        s.cell = std::max(g.distance + g.gap + maxMargin, Real(1e-9));
         Vec<D> lo, hi;
         for (int a = 0; a < D; ++a) {
             lo[a] = 1e300;
@@ -151,8 +177,10 @@ int RefinementRegions<D>::targetLevel(const Vec<D>& x, Real t, Real margin) cons
         const Region& g = regions_[k];
         if (g.level <= level) continue;
         bool inside = true;
-        if (g.distanceTo) {
-            inside = nearSurface(surfaces_[g.surface], x, g.distance + margin);
+        if (g.mask) {
+            inside = g.mask->template signedDistance<D>(x - displacement(k, t)) <= g.distance + margin;
+        } else if (g.distanceTo) {
+            inside = nearSurface(surfaces_[g.surface], x, g.distance + g.gap + margin);
         } else {
             Vec<D> lo, hi;
             boxAt(k, t, lo, hi);

@@ -10,21 +10,31 @@
 //    offset to the surface it stands for (a wall particle: d_w n_w from
 //    constant/boundaryParticles.h5; zero where none is known, i.e. the particle centres). The
 //    cloud is rebuilt from the particles by updateSurfaces() at every adapt pass, so a region
-//    around particles that move (a body, once bodies have id ranges) follows them. The distance
+//    around particles that move (a body: below) follows them. The distance
 //    to the cloud overestimates the distance to a flat surface sampled at spacing dp by at most
 //    sqrt(r^2 + dp^2/4) - r (dp^2/(8 r) at distance r: 0.17 mm for r = 0.3 m, dp = 0.02 m).
 //  - freeSurface: every point within `band` of a free-surface particle (a fluid particle whose
 //    divergence of position is below 0.83 D, FreeSurfaceDetection.h), detected from the current
 //    particles at every adapt pass; the same point-cloud distance as distanceTo, with the band
 //    as distance.
+//  - distanceTo a body: as a wall patch, the cloud being the body's particles (ids
+//    [first, first + count) of the state string bodyPatches) at their current positions, and
+//    the reach grown by surfaceGap (dp/2: the body surface lies about dp/2 beyond the centres of
+//    its outer particles), so the region moves and turns with the body once bodies move.
+//  - surface: the inside of a closed surface (3-D, a file from constant/triSurface) or of a
+//    polygon (2-D), grown outward by `distance` (snappyHexMesh's refinementRegions mode
+//    inside; with distance also mode distance outside): signed distance <= distance, read from
+//    the grid RegionMask.h built at start-up, optionally moved rigidly by a motion as a box.
 // targetLevel(x, t, margin) is the highest level of the regions that contain x once every
 // region is grown by margin on every side (0 outside all of them).
 
+#include "adaptivity/RegionMask.h"
 #include "core/ParticleSet.h"
 #include "core/Settings.h"
 #include "core/Vec.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace sph {
@@ -37,6 +47,11 @@ public:
 
     // The box of region k at time t (box regions only).
     void boxAt(std::size_t k, Real t, Vec<D>& lo, Vec<D>& hi) const;
+    // The rigid displacement of region k's motion at time t (zero without a motion).
+    Vec<D> displacement(std::size_t k, Real t) const;
+    // The largest distance + margin a surface region's grid answers (RegionMask::reach minus
+    // the region's distance; +infinity without surface regions), for the adapter's check.
+    Real largestSurfaceMargin() const;
     int targetLevel(const Vec<D>& x, Real t, Real margin) const;
     std::size_t size() const { return regions_.size(); }
     bool hasSurfaces() const { return !surfaceRegions_.empty(); }
@@ -57,6 +72,8 @@ private:
         bool distanceTo = false;    // distanceTo or freeSurface: within `distance` of a point cloud
         bool freeSurface = false;   // the cloud: the free-surface particles (FreeSurfaceDetection.h)
         Real distance = 0;
+        Real gap = 0;               // added to the reach (distanceTo a body: dp/2)
+        std::shared_ptr<const RegionMask> mask;   // surface regions: inside = signed distance <= distance
         std::int64_t first = 0, count = 0;
         int surface = -1;   // index into surfaces_
     };

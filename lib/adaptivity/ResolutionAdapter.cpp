@@ -3,6 +3,8 @@
 #include "adaptivity/SplittingWallClearance.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace sph {
 
@@ -13,14 +15,23 @@ StencilType stencilType(const std::string& name) { return makeSplittingStencil(n
 } // namespace
 
 template <int D>
-ResolutionAdapter<D>::ResolutionAdapter(const RefinementSettings& s, KernelType kernel, Real /*h0*/, Real support0,
+ResolutionAdapter<D>::ResolutionAdapter(const RefinementSettings& s, KernelType kernel, Real h0, Real support0,
                                         Real baseMass)
-    : regions_(s.regions), coalesce_(s.coalescing), maxLevel_(s.maxLevel), margin_(support0) {
+    : regions_(s.regions), coalesce_(s.coalescing), maxLevel_(s.maxLevel), margin_(support0),
+      relaxH_(s.relaxSmoothingLength), hGradient_(s.smoothingLengthGradient),
+      hTau_(s.smoothingLengthTau), h0_(h0), baseMass_(baseMass) {
     const StencilType type = stencilType(s.stencil);
     plan_ = s.eps > 0 ? makeSplittingPlan(type, s.eps, s.alpha) : makeSplittingPlan(type);
     coalescing_.kernel = kernel;
     coalescing_.baseMass = baseMass;
     coalescing_.daughters = plan_.stencil.size();
+    // A surface region's grid must answer up to its distance + the hysteresis margin
+    // (RegionMask.h: beyond its reach it says "outside").
+    if (regions_.largestSurfaceMargin() < margin_)
+        throw std::invalid_argument("ResolutionAdapter: a surface region's grid reaches " +
+                                    std::to_string(regions_.largestSurfaceMargin()) +
+                                    " m beyond its distance, less than the hysteresis margin " + std::to_string(margin_) +
+                                    " m (build it with geometry/SurfaceRegionMask.h and this margin)");
 }
 
 template <int D>

@@ -16,6 +16,8 @@
 #include "adaptivity/ParticleCoalescing.h"
 #include "adaptivity/ParticleSplitting.h"
 #include "adaptivity/RefinementRegions.h"
+#include "adaptivity/SmoothingLengthGrading.h"
+#include "adaptivity/SmoothingLengthRelaxation.h"
 #include "boundary/WallDistanceField.h"
 #include "core/ParticleSet.h"
 #include "core/Settings.h"
@@ -60,6 +62,18 @@ public:
     // Particle count per level 0..maxLevel (fluid), for the log.
     std::vector<std::size_t> levelCounts(const ParticleSet<D>& P) const;
 
+    // smoothingLength: {relax: true}: after each step of length dt the split and merged
+    // particles' h relaxes (tau in h0/c0, default kSmoothingLengthRelaxation, SmoothingLengthRelaxation.h)
+    // towards the graded volume h (SmoothingLengthGrading.h). Mass and positions are untouched;
+    // the target is a function of the state, so a restart is bit-identical.
+    bool relaxesSmoothingLengths() const { return relaxH_; }
+    Real smoothingLengthGradient() const { return hGradient_; }
+    void relaxSmoothingLengths(ParticleSet<D>& P, Real dt, Real c0) {
+        if (!relaxH_) return;
+        grading_.targets(P, h0_, baseMass_, hGradient_, hT_);
+        relaxSmoothingLengthsTowards(P, hT_, dt, hTau_ * h0_ / c0, h0_);
+    }
+
 private:
     RefinementRegions<D> regions_;
     SplittingPlan plan_;
@@ -70,6 +84,12 @@ private:
     std::vector<std::uint8_t> flag_;
     WallDistanceField<D> wall_;
     Real dp0_ = 0;
+    bool relaxH_ = false;
+    Real hGradient_ = kSmoothingLengthGradient;
+    Real hTau_ = kSmoothingLengthRelaxation;   // in h0/c0
+    Real h0_ = 0, baseMass_ = 0;
+    SmoothingLengthGrading<D> grading_;
+    std::vector<Real> hT_;
 };
 
 } // namespace sph

@@ -21,18 +21,22 @@
 // are left exactly as they are. Coalesced particles (h from zero density error at their
 // centre, ParticleCoalescing.h) relax to the h_T of their mass in the same way.
 //
-// Status: NOT called by the solver in this version. Switched on in FluidSolver::advance it cut
-// the cost of a refined particle-step from 3.1x to 2.1x (VR1) and from 10.7x to 4.6x (VR2) of
-// the uniform run, but the still-water VR1 case went unstable: at 1 s the largest speed was
-// 31 % of sqrt(g H) and the pressure 30-50 % off hydrostatic (docs/variable-resolution.md,
-// "Smoothing length after splitting"). The relaxed h jumps by a factor 2 between a coarse
-// particle and its refined neighbours at the region edge; a spatially graded h (a limit on
-// h_i / h_j between neighbours) is needed before this can be used.
+// Status: off by default. With refinementDict `smoothingLength: {relax: true}` the solver
+// (FluidSolver::advance, through ResolutionAdapter::relaxSmoothingLengths) relaxes every split
+// or merged particle after each step towards a graded target (relaxSmoothingLengthsTowards,
+// SmoothingLengthGrading.h) instead of h_T above. Measured on the still-water VR1 case
+// (docs/variable-resolution.md, "Smoothing length after splitting"): the ungraded h_T above went
+// unstable (31 % of sqrt(g H) at 1 s: h jumps by 2 at the region edge); graded with
+// |grad h| <= 0.2 it still grows to 10 % by 2.5 s, with 0.1 to 5-7 % by 2 s, with 0.05 to 6 %
+// and 7 % pressure error by 5 s (the default, alpha h kept: 2.1 % and 4.6 %), and every graded
+// run costs more CPU time per simulated second (cheaper steps, but dt follows the smallest h).
 
 #include "core/ParticleSet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace sph {
 
@@ -55,6 +59,25 @@ Real relaxSmoothingLengths(ParticleSet<D>& P, Real dt, Real tau, Real h0, Real b
         const Real hNew = hT + (hi - hT) * decay;
         P.h[i] = hNew;
         worst = std::max(worst, std::fabs(hNew - hT) / h0);
+    }
+    return worst;
+}
+
+// The same step towards per-particle targets hT (SmoothingLengthGrading.h: the volume h
+// graded across resolution interfaces). Only split or merged fluid particles move; mass and
+// positions are not touched.
+template <int D>
+Real relaxSmoothingLengthsTowards(ParticleSet<D>& P, const std::vector<Real>& hT, Real dt, Real tau, Real h0) {
+    constexpr auto fluid = static_cast<std::uint8_t>(ParticleType::fluid);
+    const Real decay = std::exp(-dt / tau);
+    Real worst = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != fluid) continue;
+        const Real hi = P.h[i];
+        if (P.level[i] == 0 && hi == h0) continue;   // never split or merged
+        const Real hNew = hT[i] + (hi - hT[i]) * decay;
+        P.h[i] = hNew;
+        worst = std::max(worst, std::fabs(hNew - hT[i]) / h0);
     }
     return worst;
 }

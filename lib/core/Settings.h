@@ -4,10 +4,13 @@
 // Defaults here are the documented defaults of DESIGN.md.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace sph {
+
+struct RegionMask;   // adaptivity/RegionMask.h (a surface refinement region's grid)
 
 using Vector3 = std::array<double, 3>;  // 2-D cases use the first two components; [2] = 0
 
@@ -198,7 +201,7 @@ struct RegionMotion {
 
 struct RefinementRegion {
     std::string name;
-    std::string kind = "box";            // box | distanceTo | freeSurface (closed surfaces: not in this version)
+    std::string kind = "box";            // box | distanceTo | freeSurface | surface (closed surface / polygon)
     Box box;
     int level = 1;                       // 1..maxLevel
     RegionMotion motion;
@@ -210,6 +213,16 @@ struct RefinementRegion {
     std::string target;
     double distance = 0;
     long long targetFirst = 0, targetCount = 0;
+    // distanceTo a body: the body's surface lies about dp/2 beyond its particles' centres, so
+    // the distance is measured from the centres plus surfaceGap (resolveRefinementTargets).
+    double surfaceGap = 0;
+    // surface: the inside of a closed surface file (3-D, `stl|obj|off`: surfaceKey, surfaceFile
+    // relative to the case) or of a polygon (2-D, `polygon`: polygon), grown outward by
+    // `distance`; the solver set-up turns it into `mask` (a signed-distance grid,
+    // adaptivity/RegionMask.h, built by geometry/SurfaceRegionMask.h).
+    std::string surfaceKey, surfaceFile;
+    std::vector<Vector3> polygon;
+    std::shared_ptr<const RegionMask> mask;
 };
 
 struct RefinementSettings {
@@ -219,6 +232,11 @@ struct RefinementSettings {
     double eps = 0;                      // 0 = the stencil's default (docs/variable-resolution.md)
     double alpha = 0;
     bool coalescing = true;
+    // smoothingLength: {relax, gradient, tau}: split and merged particles relax h towards their
+    // volume's h, graded to at most `gradient` |grad h| (adaptivity/SmoothingLengthGrading.h).
+    bool relaxSmoothingLength = false;
+    double smoothingLengthGradient = 0.2;
+    double smoothingLengthTau = 5;       // relaxation time in units of h0/c0
 };
 
 } // namespace sph

@@ -238,6 +238,12 @@ void FluidSolver<D>::advance(Real dt) {
     else
         advanceVerlet(dt);
     t_.integration += seconds(t0, Clock::now());
+    if (adapter_ && adapter_->relaxesSmoothingLengths()) {   // refinementDict smoothingLength: {relax: true}
+        const auto tr = Clock::now();
+        adapter_->relaxSmoothingLengths(P_, dt, prm_.c0);
+        sizeGridForLargestH();   // a merged particle's h may grow past the grid's rung
+        t_.adaptivity += seconds(tr, Clock::now());
+    }
 }
 
 // Symplectic position-Verlet scheme (Leimkuhler 1996; DualSPHysics' form):

@@ -11,6 +11,7 @@
 #include "io/TimeFolders.h"
 #include "io/VtpWriter.h"
 #include "functions/FunctionObjectList.h"
+#include "geometry/SurfaceRegionMask.h"
 
 #include <algorithm>
 #include <chrono>
@@ -155,13 +156,19 @@ public:
             if (s.preProcess)
                 for (const auto& b : s.preProcess->bodies) bodyNames.push_back(b.name);
             const auto wp = info_.strings.find("wallPatches");
-            resolveRefinementTargets(refinement, s.caseDir / "system" / "refinementDict",
-                                     wp == info_.strings.end() ? std::string() : wp->second, bodyNames);
+            const auto bp = info_.strings.find("bodyPatches");   // distanceTo a body: its particle ids
+            const fs::path refinementDict = s.caseDir / "system" / "refinementDict";
+            resolveRefinementTargets(refinement, refinementDict, wp == info_.strings.end() ? std::string() : wp->second,
+                                     bodyNames, bp == info_.strings.end() ? std::string() : bp->second, 0.5 * dp);
+            // surface regions: their signed-distance grids (cells dp/2, reaching the hysteresis
+            // margin, one base kernel support, beyond the region: ResolutionAdapter.h)
+            geometry::buildSurfaceRegionMasks(refinement, refinementDict, s.caseDir, D, 0.5 * dp,
+                                              solver_->forceModel().support(), refinementNotes_);
             solver_->enableRefinement(refinement, s.schemes, s.physics.viscosity,
                                       prm.rho0 * std::pow(dp, double(D)));
             // the wall surface for the clearance test at splitting (adaptivity/SplittingWallClearance.h)
-            const fs::path bp = s.caseDir / "constant" / "boundaryParticles.h5";
-            if (fs::exists(bp)) solver_->setRefinementWalls(readBoundaryParticles<D>(bp), dp);
+            const fs::path bpFile = s.caseDir / "constant" / "boundaryParticles.h5";
+            if (fs::exists(bpFile)) solver_->setRefinementWalls(readBoundaryParticles<D>(bpFile), dp);
         }
         for (auto& e : extras) {
             if (e.name == "verletPreviousVelocity" && e.components == D) {
@@ -209,6 +216,7 @@ public:
                 << a->plan().stencil.name << " (" << a->plan().stencil.size() << " daughters, eps " << a->plan().eps
                 << ", alpha " << a->plan().alpha << ", E* " << a->plan().Estar << "), coalescing "
                 << (r.coalescing ? "on" : "off") << ", hysteresis margin " << a->hysteresisMargin() << " m\n";
+            for (const auto& note : refinementNotes_) out << "    " << note << "\n";
             if (a->wallDistance().empty())
                 out << "Warning: no wall surface (constant/boundaryParticles.h5 missing or no walls): particles "
                        "next to a wall split without the wall clearance test\n";
@@ -391,6 +399,7 @@ private:
     double dtInitial_ = 0;
     double ioSeconds_ = 0;
     std::size_t splitsSinceWrite_ = 0, mergesSinceWrite_ = 0;
+    std::vector<std::string> refinementNotes_;   // surface regions' grids, for the log
     RunClock clock_;
 };
 

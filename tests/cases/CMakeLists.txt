@@ -401,3 +401,97 @@ foreach(b lust integral)
   add_test(NAME forces_body_${b}_refused COMMAND ${S}/bodyForces.sh --refused ${W}/forces_body_${b}_refused ${S}/data/bodyForces2D ${b})
   set_tests_properties(forces_body_${b}_refused PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 endforeach()
+# ---- refinement regions from a closed surface and around a body (issue #5 item 5;
+# docs/variable-resolution.md "surface regions", "distanceTo a body"); tests/cases/checkRegionLevels.cpp.
+# 3-D: still water in a 0.4 x 0.4 m tank, dp 0.02, a triangulated sphere (R 0.07 m, facets down to
+# 0.06882 m from its centre) as `stl:` region of level 1, 0.02 s (63 steps, about 6 s on one
+# core). In every written folder: every fluid particle deeper than
+# DEPTH = (R - r_facets) + sqrt(3) dp/2 = 0.0012 + 0.0173 -> 0.019 m inside the sphere is at level 1
+# (the grid's interpolation bound, adaptivity/RegionMask.h), and no refined particle lies
+# farther than OUTER = margin 2h (0.052) + daughter offset eps h (0.45 x 0.026) + 0.0173 -> 0.085 m
+# outside it; mass conserved to round-off.
+add_executable(checkRegionLevels checkRegionLevels.cpp)
+target_link_libraries(checkRegionLevels PRIVATE sphIO)
+sph_case_run(refinement_surfaceRegion3D integration ${S}/data/surfaceRegion3D)
+sph_case_check(refinement_surfaceRegion3D_levels refinement_surfaceRegion3D integration
+  $<TARGET_FILE:checkRegionLevels> ${W}/refinement_surfaceRegion3D sphere 0.2 0.2 0.1 0.07 0.019 0.085 1)
+sph_case_check(refinement_surfaceRegion3D_mass refinement_surfaceRegion3D integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_surfaceRegion3D)
+sph_case_check(refinement_surfaceRegion3D_grid refinement_surfaceRegion3D integration
+  grep -E "refinement region zone: signed-distance grid [0-9]+ x [0-9]+ x [0-9]+ nodes" ${W}/refinement_surfaceRegion3D/log.sphFoam)
+# 2-D: the bodyForces2D tank at dp 0.05 with `distanceTo: obstacle` (the fixed 0.4 x 0.4 m body),
+# distance 0.1, square stencil, 0.05 s: every fluid particle more than DEPTH = dp/2 inside the
+# band (the point cloud of body-particle centres + dp/2 misses the true band by at most 0.01 m
+# at the body's corners) is at level 1, no refined particle farther than OUTER = margin 2h
+# (0.13) + eps h (0.3 x 0.065) + 0.025 -> 0.18 m outside it; mass conserved.
+sph_case_run(refinement_bodyRegion2D integration ${S}/data/bodyForces2D
+  system/preProcessDict:dp=0.05 system/controlDict:endTime=0.05 system/controlDict:writeInterval=0.025
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={wake: {distanceTo: obstacle, distance: 0.1, level: 1}}"
+  "system/refinementDict:splitting={stencil: square}")
+sph_case_check(refinement_bodyRegion2D_levels refinement_bodyRegion2D integration
+  $<TARGET_FILE:checkRegionLevels> ${W}/refinement_bodyRegion2D boxDistance 0.8 0.5 1.2 0.9 0.1 0.025 0.18 1)
+sph_case_check(refinement_bodyRegion2D_mass refinement_bodyRegion2D integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_bodyRegion2D)
+# a surface region whose file is missing: sphPreProcess (which reads refinementDict too) exits
+# with one line naming the file and key, the case unchanged
+add_test(NAME badInput_sphPreProcess_surfaceRegionMissing COMMAND ${S}/badInput.sh ${W}/badSurfaceRegion
+  ${S}/data/surfaceRegion3D sphPreProcess "system/refinementDict:regions={zone: {stl: constant/triSurface/missing.stl, level: 1}}")
+set_tests_properties(badInput_sphPreProcess_surfaceRegionMissing PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+
+# ---- issue 4's hydrostatic tank in 3-D, each wall method (docs/boundary-conditions.md
+# "Hydrostatic tank, 3-D"): tests/cases/data/tank3D, still water 0.2 m deep in a 0.2 x 0.2 m box,
+# dp 0.02 (1000 fluid particles), 2 s (about 4850 steps), h/dp 1.5 (3-D lattice gradient 1.0006 of
+# the true one; 0.979 at 1.3, which alone puts the column 2.1 % off), Fourtakas diffusion 0.1.
+# Compared: the mean pressure of each dp-thick row of fluid over the whole cross-section (walls and
+# corners included) whose mean height is below H - 2h (the first kernel layer under the surface, as
+# the 2-D tests), against rho0 g (H - z), H from the fluid volume over the tank's area (sphCheck
+# hydrostaticTank). Tolerance 2 %: issue 4's bound. What it must hold: the reference ignores
+# compressibility (rho/rho0 - 1 = p / (rho0 c0^2) <= 1 % at the floor with coefSound 10, about
+# +0.5 % of p there), the lattice gradient error 0.06 %, the rest is the start's acoustic ringing
+# and a slow rise of the whole column's pressure (+0.5 % a second, the same with DBC and LUST and
+# uniform over the cross-section: not a wall effect). Speeds under 5 % of sqrt(g H).
+set(T3 ${S}/data/tank3D)
+# DBC (about 30 s of one core): no pressure bound is asserted (the issue's target is for LUST and
+# INTEGRAL); hydrostaticTank prints the error, the 5 % speed bound is asserted (water at rest
+# stays at rest). tankGap prints the fluid-wall gap per face (first fluid layer's mean distance
+# minus dp/2, in dp) and fails if any fluid particle is at or beyond a wall face; mass and
+# particles conserved, fluid in the tank at every written time.
+# Measured at 2 s: worst row 1.90 %, mean 1.38 %; gap 0.002 dp (side walls), -0.001 dp (floor).
+sph_case_run(physics_tank3D_dbc physics ${T3} system/sphSchemes:boundary=dbc)
+sph_case_check(physics_tank3D_dbc_still physics_tank3D_dbc physics
+  $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_tank3D_dbc 2 1 0.05 0 0 0.2 0.2 0)
+sph_case_check(physics_tank3D_dbc_gap physics_tank3D_dbc physics
+  $<TARGET_FILE:sphCheck> tankGap ${W}/physics_tank3D_dbc 2 0 0 0 0.2 0.2 0)
+sph_case_check(physics_tank3D_dbc_mass physics_tank3D_dbc physics
+  $<TARGET_FILE:sphCheck> mass ${W}/physics_tank3D_dbc)
+sph_case_check(physics_tank3D_dbc_inside physics_tank3D_dbc physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_tank3D_dbc 0 0 0 0.2 0.2 0.3)
+# LUST (the case's own settings, about 35 s of one core): the issue's 2 %.
+# Measured at 2 s: worst row 1.88 % (the top checked row, 13 Pa of 685), mean 1.40 %; 1.13 % at
+# 0.5 s, 1.46 % at 1 s: the margin shrinks with time (the rise above). Gap 0.011 dp (side walls),
+# 0.004 dp (floor).
+sph_case_run(physics_tank3D_lust physics ${T3})
+sph_case_check(physics_tank3D_lust_hydrostatic physics_tank3D_lust physics
+  $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/physics_tank3D_lust 2 0.02 0.05 0 0 0.2 0.2 0)
+sph_case_check(physics_tank3D_lust_gap physics_tank3D_lust physics
+  $<TARGET_FILE:sphCheck> tankGap ${W}/physics_tank3D_lust 2 0 0 0 0.2 0.2 0)
+sph_case_check(physics_tank3D_lust_inside physics_tank3D_lust physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_tank3D_lust 0 0 0 0.2 0.2 0.3)
+# INTEGRAL (h/dp 1.5, about 400 s of one core: label long; h/dp 2 costs 1.4x that, h/dp 4 0.82 s a
+# step, 25 min, and leaves 2 rows below H - 2h in this box). The issue's 2 % is an open goal here:
+# the check is `target` (not run by ./Alltest; README). Measured at 2 s: worst row 4.07 %, mean
+# 3.10 %, the pressure low (-2.5 % interior, -3.5 % by a face, -4 % by a vertical edge), 6.04 %
+# at 1.5 s; h/dp 2: 2.39 % at 1 s. Cause: the lattice's sum_j V_j grad W_ij exceeds grad gamma by
+# 3.7 % by a face, 5.7 % by an edge, 7.8 % in a corner (h/dp 1.5), times the absolute pressure,
+# so the first layer sinks to the impermeability safeguard (dp/4; it acted 132,028 times) and
+# that carries part of the weight (docs/boundary-conditions.md, "Hydrostatic tank, 3-D").
+# Asserted by the long checks: no fluid particle at or beyond a wall face at 2 s (measured nearest
+# 0.25 dp, gap -0.09 to -0.15 dp), none outside the tank at any written time.
+sph_case_run(long_tank3D_integral long ${T3} system/sphSchemes:boundary=integral)
+sph_case_check(target_tank3D_integral_hydrostatic long_tank3D_integral target
+  $<TARGET_FILE:sphCheck> hydrostaticTank ${W}/long_tank3D_integral 2 0.02 0.05 0 0 0.2 0.2 0)
+sph_case_check(long_tank3D_integral_gap long_tank3D_integral long
+  $<TARGET_FILE:sphCheck> tankGap ${W}/long_tank3D_integral 2 0 0 0 0.2 0.2 0)
+sph_case_check(long_tank3D_integral_inside long_tank3D_integral long
+  $<TARGET_FILE:sphCheck> inside ${W}/long_tank3D_integral 0 0 0 0.2 0.2 0.3)
