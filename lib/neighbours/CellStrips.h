@@ -32,19 +32,25 @@ private:
     int count_;
 };
 
-// The position component that makes the best strip axis for work spread over the box
-// [lo, hi] (the fluid's bounding box): the one it spans the most strips along, so that each
-// phase of runCellStrips has many tasks for the threads to share (a dam break starts tall and
-// ends flat: strips along the vertical leave two threads with three or four tasks per phase by
-// then). Ties go to the last component. A function of the box alone, so a restarted run
-// chooses as the uninterrupted one did.
+// The position component the strips run along, for work spread over the box [lo, hi] (the
+// fluid's bounding box): the last component while the box spans at least kStripsEnough strips
+// along it, else the component it spans the most strips along, so that each phase of
+// runCellStrips has tasks enough for the threads to share (a SPHERIC 2 tank is 0.55 m of water
+// over 3.2 m: five strips along the vertical, and two threads with two or three tasks per
+// phase). A change of axis changes the order of the sums, so the round-off: the threshold keeps
+// the last axis wherever it already balances (tall tanks, the dam breaks' first half), and it
+// depends on the box alone, not on the number of threads, so 1 and 2 threads choose the same
+// and a restarted run chooses as the uninterrupted one did. Ties go to the last component.
+inline constexpr long kStripsEnough = 16;
 template <int D>
 int bestStripAxis(const CellGrid<D>& grid, const Vec<D>& lo, const Vec<D>& hi) {
     const Real stripWidth = grid.cellsPerRadius() * grid.cellSize();
+    auto stripsAlong = [&](int a) { return hi[a] > lo[a] ? static_cast<long>((hi[a] - lo[a]) / stripWidth) : 0L; };
+    if (stripsAlong(D - 1) >= kStripsEnough) return D - 1;
     int best = D - 1;
     long bestStrips = -1;
     for (int a = D - 1; a >= 0; --a) {
-        const long n = hi[a] > lo[a] ? static_cast<long>((hi[a] - lo[a]) / stripWidth) : 0;
+        const long n = stripsAlong(a);
         if (n > bestStrips) {
             bestStrips = n;
             best = a;

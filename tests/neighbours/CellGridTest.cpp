@@ -111,11 +111,13 @@ TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisX2D) { checkForwardRanges<2>
 TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisX3D) { checkForwardRanges<3>(4000, 0.09, 10, 2, 0); }
 TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisY3D) { checkForwardRanges<3>(4000, 0.09, 11, 1, 1); }
 
-// The slow axis is the one the box spans the most strips (k cells) along; ties go to the last.
+// The slow axis stays the last while the box spans kStripsEnough strips (k cells) along it, else
+// it is the one the box spans the most strips along; ties go to the last.
 TEST(CellGrid, BestStripAxisIsTheLongestExtent) {
     CellGrid<3> grid;
-    grid.setup(Vec3{0, 0, 0}, Vec3{4, 2, 1}, 0.1, 2);   // strips 0.1 wide
+    grid.setup(Vec3{0, 0, 0}, Vec3{4, 2, 2}, 0.1, 2);   // strips 0.1 wide
     EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{3.2, 1, 0.55}), 0);  // a SPHERIC 2-like tank
+    EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{3.2, 1, 1.75}), 2);  // 17 strips: enough
     EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{0.5, 1.5, 0.9}), 1);
     EXPECT_EQ(bestStripAxis(grid, Vec3{0, 0, 0}, Vec3{0.5, 0.5, 0.5}), 2);  // tie: last axis
     grid.setSlowAxis(0);
