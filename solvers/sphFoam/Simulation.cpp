@@ -216,6 +216,12 @@ public:
                 << a->plan().stencil.name << " (" << a->plan().stencil.size() << " daughters, eps " << a->plan().eps
                 << ", alpha " << a->plan().alpha << ", E* " << a->plan().Estar << "), coalescing "
                 << (r.coalescing ? "on" : "off") << ", hysteresis margin " << a->hysteresisMargin() << " m\n";
+            out << "    smoothing length: ";
+            if (r.relaxSmoothingLength)
+                out << "relaxed towards the graded volume h (gradient " << r.smoothingLengthGradient << ", tau "
+                    << r.smoothingLengthTau << " h0/c0)\n";
+            else
+                out << "daughters keep alpha h (smoothingLength: {relax: false})\n";
             for (const auto& note : refinementNotes_) out << "    " << note << "\n";
             if (a->wallDistance().empty())
                 out << "Warning: no wall surface (constant/boundaryParticles.h5 missing or no walls): particles "
