@@ -15,14 +15,14 @@ namespace sph {
 
 namespace {
 
-// The cell sort's gathers (about ten arrays, each an `omp for` with its barriers) run on one
-// thread below kParallelGatherMin particles: on a busy machine each barrier waits for a thread
-// the scheduler has parked (a 7k-particle dam break spent 40 % of its time in the sort that
-// way). The other light loops (equation of state, time-scheme updates) are one loop and one
-// barrier each: parallel from kParallelMin, where, on a quiet machine, they save more than
-// waking the other threads costs (the PySPH dam break, 3.5k particles, 2 threads: -7 % wall
-// time, docs/performance.md). The pair loop, which dominates, is always parallel.
-constexpr std::size_t kParallelGatherMin = 50000;
+// The light per-particle loops (the cell sort's reorder, the equation of state, the
+// time-scheme updates, the guard) run on one thread below kParallelMin particles: there they
+// cost less than waking the other threads. Above it they are parallel; each is one loop and
+// one barrier (the reorder a few rounds of two), which on a busy machine matters because every
+// barrier waits for a thread the scheduler has parked (a 7k-particle dam break once spent 40 %
+// of its time in a reorder of two or three barriers per array). On the PySPH dam break (3.5k
+// particles, 2 threads, quiet machine) the parallel light loops save about 7 % of the wall
+// time (docs/performance.md). The pair loop, which dominates, is always parallel.
 constexpr std::size_t kParallelMin = 2000;
 
 using Clock = std::chrono::steady_clock;
@@ -92,18 +92,28 @@ void FluidSolver<D>::excludeOutside() {
     }
 }
 
-// Gathers a[perm[k]] into scratch inside an enclosing parallel region, then swaps, so one
-// scratch array per element type serves every field (memory: docs/performance.md).
+// One round of the reorder, inside an enclosing parallel region: each array a gathers
+// a[perm[k]] into its own scratch s (sized n by the caller) in one work-shared loop, then the
+// pairs swap. A scratch serves again in a later round (one per element type), so a step's
+// reorder is a few rounds of two barriers each, not two or three barriers per array.
 template <class T>
-static void gatherInRegion(std::vector<T>& a, std::vector<T>& scratch, const std::vector<std::uint32_t>& perm) {
+struct GatherPair {
+    std::vector<T>& a;
+    std::vector<T>& s;
+};
+template <class... T>
+static void gatherRoundInRegion(const std::vector<std::uint32_t>& perm, GatherPair<T>... g) {
     const std::size_t n = perm.size();
-#pragma omp single
-    scratch.resize(n);
 #pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) scratch[k] = a[perm[k]];
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t p = perm[k];
+        ((g.s[k] = g.a[p]), ...);
+    }
 #pragma omp single
-    a.swap(scratch);
+    { (g.a.swap(g.s), ...); }
 }
+template <class T>
+static GatherPair<T> gp(std::vector<T>& a, std::vector<T>& s) { return {a, s}; }
 
 template <int D>
 void FluidSolver<D>::sortByCell() {
@@ -133,24 +143,26 @@ void FluidSolver<D>::sortByCell() {
     // only a re-sort in the middle of a step needs scratch of its own.
     std::vector<Vec<D>>& sv = midStep ? scratchVec_ : xStart_;
     std::vector<Real>& sr = midStep ? scratchReal_ : rhoStart_;
-#pragma omp parallel if (P_.size() >= kParallelGatherMin)
+    const std::size_t n = perm_.size();
+    sv.resize(n);
+    sr.resize(n);
+    scratchType_.resize(n);
+    scratchId_.resize(n);
+    scratchLevel_.resize(n);
+#pragma omp parallel if (n >= kParallelMin)
     {
-        gatherInRegion(P_.x, sv, perm_);
-        gatherInRegion(P_.v, sv, perm_);
-        gatherInRegion(P_.rho, sr, perm_);
-        gatherInRegion(P_.mass, sr, perm_);
-        gatherInRegion(P_.h, sr, perm_);
-        gatherInRegion(P_.type, scratchType_, perm_);
-        gatherInRegion(P_.id, scratchId_, perm_);
-        gatherInRegion(P_.level, scratchLevel_, perm_);
+        gatherRoundInRegion(perm_, gp(P_.x, sv), gp(P_.rho, sr), gp(P_.type, scratchType_), gp(P_.id, scratchId_),
+                            gp(P_.level, scratchLevel_));
+        gatherRoundInRegion(perm_, gp(P_.v, sv), gp(P_.mass, sr));
         if (verlet) {
-            gatherInRegion(vPrev_, sv, perm_);
-            gatherInRegion(rhoPrev_, sr, perm_);
+            gatherRoundInRegion(perm_, gp(P_.h, sr), gp(vPrev_, sv));
+            gatherRoundInRegion(perm_, gp(rhoPrev_, sr));
+        } else {
+            gatherRoundInRegion(perm_, gp(P_.h, sr));
         }
-        if (midStep) {
-            gatherInRegion(xStart_, scratchVec_, perm_);
-            gatherInRegion(vStart_, scratchVec_, perm_);
-            gatherInRegion(rhoStart_, scratchReal_, perm_);
+        if (midStep) {   // sv, sr are scratchVec_, scratchReal_ here
+            gatherRoundInRegion(perm_, gp(xStart_, sv), gp(rhoStart_, sr));
+            gatherRoundInRegion(perm_, gp(vStart_, sv));
         }
     }
     if (!midStep) {
