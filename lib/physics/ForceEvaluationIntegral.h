@@ -120,13 +120,14 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
                     }
                     nb = 0;
                 };
+                const Real s2 = support2, self2 = selfR2;   // in registers, not reloaded per candidate
                 for (int r = 0; r < nr; ++r) {
-                    const std::uint32_t jb = r == 0 ? i + 1 : rb[r];
-                    for (std::uint32_t j = jb; j < re[r]; ++j) {
+                    const std::uint32_t jb = r == 0 ? i + 1 : rb[r], je = re[r];
+                    for (std::uint32_t j = jb; j < je; ++j) {
                         const Real r2 = norm2(xi - x[j]);
                         batch[nb] = j;
                         batchR2[nb] = r2;
-                        nb += (r2 < support2) & (r2 > selfR2) & (type[j] == fluid);
+                        nb += (r2 < s2) & (r2 > self2) & (type[j] == fluid);
                         if (nb == kBatch) interact();
                     }
                 }
