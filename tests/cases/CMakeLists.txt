@@ -495,3 +495,28 @@ sph_case_check(long_tank3D_integral_gap long_tank3D_integral long
   $<TARGET_FILE:sphCheck> tankGap ${W}/long_tank3D_integral 2 0 0 0 0.2 0.2 0)
 sph_case_check(long_tank3D_integral_inside long_tank3D_integral long
   $<TARGET_FILE:sphCheck> inside ${W}/long_tank3D_integral 0 0 0 0.2 0.2 0.3)
+# ---- SPHERIC 2 refined (issue #5 item 7; docs/variable-resolution.md "SPHERIC 2, refined"):
+# spheric2DamBreak3D with the keys of its system/refinementDict.refined (distanceTo: obstacle,
+# icosahedron, coalescing) at dp 0.08 (the coarsest that keeps 2 particle layers in the 0.161 m
+# obstacle, 7 in the water) and distance 0.32 (4 coarse dp, as the tutorial's 0.16 at dp 0.04),
+# to 0.6 s: the surge enters the band between 0.40 and 0.45 s, 86 mothers split by 0.6 s (30 s of
+# one core). Checks: mass conserved to 1e-12 through the splits; no fluid outside the tank (its
+# faces on the dp 0.08 lattice: 3.2 x 0.96 x 0.96); in every written folder every fluid particle
+# more than DEPTH = dp/2 + 0.01 -> 0.05 m inside the band (the obstacle's wall-particle surface is
+# up to dp/2 off the nominal box on this lattice) is at level 1, except within CLEAR of the
+# obstacle or the floor (the wall clearance holds a mother whose daughters would come within
+# c_1 = 0.017 m of a wall: eps h 0.047 + 0.017 + dp/2 -> 0.11 m) and beside the obstacle (the band
+# there reaches the side walls), and no refined particle lies more than OUTER = margin 2h
+# (0.208) + eps h (0.047) + dp/2 -> 0.3 m outside the band (measured: 0 at 0.3; 6 beyond 0.05).
+sph_case_run(refinement_spheric2Refined integration ${T}/damBreak/spheric2DamBreak3D
+  system/preProcessDict:dp=0.08 system/controlDict:endTime=0.6 system/controlDict:writeInterval=0.05
+  system/refinementDict:enabled=true system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={nearObstacle: {distanceTo: obstacle, distance: 0.32, level: 1}}"
+  "system/refinementDict:splitting={stencil: icosahedron}" system/refinementDict:coalescing=true)
+sph_case_check(refinement_spheric2Refined_levels refinement_spheric2Refined integration
+  $<TARGET_FILE:checkRegionLevels> ${W}/refinement_spheric2Refined boxDistance3D
+  0.6635 0.2955 0 0.8245 0.6985 0.161 0.32 0.11 0.05 0.3 1)
+sph_case_check(refinement_spheric2Refined_mass refinement_spheric2Refined integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_spheric2Refined)
+sph_case_check(refinement_spheric2Refined_inside refinement_spheric2Refined integration
+  $<TARGET_FILE:sphCheck> inside ${W}/refinement_spheric2Refined 0 0 0 3.2 0.96 0.96)
