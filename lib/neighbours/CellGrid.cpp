@@ -43,21 +43,15 @@ void CellGrid<D>::setSlowAxis(int axis) {
 
 template <int D>
 void CellGrid<D>::sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm) {
-    const std::size_t n = x.size();
-    // Counting sort: serial, stable and O(N + cells); it costs a few percent of a force
-    // evaluation, which the pair loop dominates. The cell of each particle is computed twice
-    // (count, then place) rather than kept: a few flops against 4 bytes per particle of peak
-    // memory (docs/performance.md, 3-D memory).
-    std::fill(start_.begin(), start_.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) ++start_[cellOf(x[i]) + 1];
-    for (std::int64_t c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
-    perm.resize(n);
-    fill_.assign(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) perm[fill_[cellOf(x[i])]++] = static_cast<std::uint32_t>(i);
+    std::vector<std::int64_t> cells;
+    sort(x, perm, cells);
 }
 
 template <int D>
 void CellGrid<D>::sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm, std::vector<std::int64_t>& cells) {
+    // Counting sort: serial, stable and O(N + cells); a few percent of a force evaluation, which
+    // the pair loop dominates. The cell of each particle is computed once and kept in the
+    // caller's scratch (FluidSolver lends the id-gather scratch: no per-particle array of its own).
     const std::size_t n = x.size();
     cells.resize(n);
     std::fill(start_.begin(), start_.end(), 0u);

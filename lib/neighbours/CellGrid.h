@@ -27,7 +27,7 @@ public:
     // Every position must lie inside [lo, hi] (the caller excludes the others first).
     void sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm);
     // The same, keeping each particle's cell (unsorted order) in `cells`, a scratch array the
-    // caller owns: the cell is computed once instead of twice, and markCellsOf() can use it.
+    // caller owns (markCellsOf() uses them).
     void sort(const std::vector<Vec<D>>& x, std::vector<std::uint32_t>& perm, std::vector<std::int64_t>& cells);
 
     Real cellSize() const { return cellSize_; }
@@ -68,16 +68,10 @@ public:
         forEachStencilRow(xi, [&](std::int64_t c0, std::int64_t c1) { fn(s[c0], s[c1 + 1]); });
     }
 
-    // Marks the cells holding a particle for which keep(index) is true (after sort(); the
-    // positions are the sorted ones). anyMarkedNear tells whether any cell of the stencil around
-    // x is marked: a DBC wall particle with no fluid cell around it has no interaction at all.
-    template <class Keep>
-    void markCells(const std::vector<Vec<D>>& x, Keep keep) {
-        marked_.assign(static_cast<std::size_t>(nCells_), 0);
-        for (std::size_t i = 0; i < x.size(); ++i)
-            if (keep(i)) marked_[static_cast<std::size_t>(cellOf(x[i]))] = 1;
-    }
-    // markCells from the cells that sort(x, perm, cells) kept: keep(index) in the unsorted order.
+    // Marks the cells holding a particle for which keep(index) is true, from the cells that
+    // sort(x, perm, cells) kept (index in the unsorted order). anyMarkedNear tells whether any
+    // cell of the stencil around x is marked: a DBC wall particle with no fluid cell around it
+    // has no interaction at all.
     template <class Keep>
     void markCellsOf(const std::vector<std::int64_t>& cells, Keep keep) {
         marked_.assign(static_cast<std::size_t>(nCells_), 0);
