@@ -24,7 +24,9 @@
 //  - surface: the inside of a closed surface (3-D, a file from constant/triSurface) or of a
 //    polygon (2-D), grown outward by `distance` (snappyHexMesh's refinementRegions mode
 //    inside; with distance also mode distance outside): signed distance <= distance, read from
-//    the grid RegionMask.h built at start-up, optionally moved rigidly by a motion as a box.
+//    the grid RegionMask.h built at start-up (around the surface as placed at t = 0 by the
+//    region's scale / rotate / translate), optionally moved rigidly from there by a motion as
+//    a box.
 // targetLevel(x, t, margin) is the highest level of the regions that contain x once every
 // region is grown by margin on every side (0 outside all of them).
 

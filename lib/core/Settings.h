@@ -222,6 +222,10 @@ struct RefinementRegion {
     // adaptivity/RegionMask.h, built by geometry/SurfaceRegionMask.h).
     std::string surfaceKey, surfaceFile;
     std::vector<Vector3> polygon;
+    // surface: `scale`, `rotate`, `translate` as for preProcessDict's shapes (only the transform
+    // fields of this ShapeSpec are used: scale, then rotation, then translation), applied when
+    // the grid is built; they place the region at t = 0 and `motion` moves it from there.
+    ShapeSpec transform;
     std::shared_ptr<const RegionMask> mask;
 };
 

@@ -126,6 +126,11 @@ void buildSurfaceRegionMasks(RefinementSettings& settings, const std::filesystem
             const std::filesystem::path file =
                 std::filesystem::path(r.surfaceFile).is_absolute() ? std::filesystem::path(r.surfaceFile) : caseDir / r.surfaceFile;
             TriangleSurface surface = readSurfaceFile(file, where, notes);
+            // scale, rotate, translate (refinementDict, as preProcessDict's shapes): the grid
+            // is sampled around where the surface is at t = 0; a motion shifts the lookup
+            // (RefinementRegions::targetLevel), so it moves the surface from there. scale > 0
+            // and a rotation keep the outward orientation and the closed, simple surface.
+            transformSurface(r.transform, surface);
             double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
             for (const auto& p : surface.points)
                 for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
@@ -137,7 +142,9 @@ void buildSurfaceRegionMasks(RefinementSettings& settings, const std::filesystem
                 throw InputError(where.dictFile, where.line, where.key,
                                  "a closed-surface region from constant/triSurface is 3-D; in a 2-D case give "
                                  "polygon: [[x, y], ...] (or a box)");
-            const Polyline2D loop = simplePolygon(r.polygon, where);
+            std::vector<Vector3> points = r.polygon;   // placed as a surface is, above
+            for (auto& p : points) p = transformPoint(r.transform, p);
+            const Polyline2D loop = simplePolygon(points, where);
             double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
             for (const auto& p : loop.points)
                 for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);

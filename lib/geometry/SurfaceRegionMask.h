@@ -6,7 +6,10 @@
 // open or self-intersecting surfaces are InputErrors), signed distance from MeshSolid.h (CGAL
 // AABB tree + Side_of_triangle_mesh). 2-D: a simple polygon (counter-clockwise or clockwise;
 // self-intersecting or degenerate polygons are InputErrors), signed distance from
-// makeLoopSolid. No CGAL in this header.
+// makeLoopSolid. The region's transform (scale, rotate, translate: RefinementRegion::transform,
+// as preProcessDict's shapes, SurfaceFile.h transformPoint) is applied to the surface's or
+// polygon's points before sampling: the grid is where the region is at t = 0. No CGAL in this
+// header.
 
 #include "adaptivity/RegionMask.h"
 #include "core/Settings.h"

@@ -4,6 +4,7 @@
 #include "io/CaseDictionaries.h"
 
 #include "io/RefinementDictionary.h"
+#include "io/ShapeTransformKeys.h"
 #include "io/YamlDict.h"
 
 #include <algorithm>
@@ -373,22 +374,7 @@ void readShape(YamlDict& parent, const std::string& name, YamlDict& e,
             e.fail(k, "'" + std::string(k) + "' applies to surface files and primitives, not to '" + g +
                           "' (give the box's corners directly)");
     if (!transformable) return;
-    s.scale = e.getNumber("scale", 1, Range::positive());
-    s.translate = e.getVector("translate", dimension, {0, 0, 0});
-    if (e.has("rotate")) {
-        YamlDict r = e.subDict("rotate");
-        if (dimension == 3) {
-            s.rotateAxis = r.requireVector("axis", 3);
-            if (s.rotateAxis == Vector3{0, 0, 0}) r.fail("axis", "expected a non-zero axis vector");
-        } else {
-            s.rotateAxis = r.getVector("axis", 3, {0, 0, 1});
-            if (s.rotateAxis[0] != 0 || s.rotateAxis[1] != 0 || s.rotateAxis[2] == 0)
-                r.fail("axis", "2-D rotations turn about z: leave 'axis' out (or give [0, 0, 1])");
-            s.rotateAxis = {0, 0, s.rotateAxis[2] > 0 ? 1.0 : -1.0};
-        }
-        s.rotateAngle = r.requireNumber("angle");
-        r.finish();
-    }
+    readShapeTransform(e, dimension, s);   // shared with refinementDict's surface regions
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "io/RefinementDictionary.h"
 
+#include "io/ShapeTransformKeys.h"
 #include "io/YamlDict.h"
 
 #include "core/InputError.h"
@@ -58,6 +59,15 @@ std::string surfaceKeyOf(YamlDict& r) {
     return found;
 }
 
+// scale / translate / rotate place a surface (readShapeTransform); any other region kind is
+// placed by its own keys, so they are refused there, as preProcessDict refuses them on a box.
+void refuseTransform(YamlDict& r, const std::string& kind, const std::string& why) {
+    for (const char* k : {"scale", "translate", "rotate"})
+        if (r.has(k))
+            r.fail(k, "'" + std::string(k) + "' applies to surface regions (stl, obj, off, polygon), not to a " + kind +
+                          " region (" + why + ")");
+}
+
 // A surface region: the inside of a closed surface (3-D) or of a simple polygon (2-D), grown
 // outward by `distance` (default 0). The file's existence and extension are checked here,
 // its contents (closed, not self-intersecting) when the solver builds its grid
@@ -93,6 +103,10 @@ void readSurfaceRegion(YamlDict& r, const std::string& key, int dimension, const
         region.surfaceFile = file;
     }
     region.distance = r.getNumber("distance", 0, Range::nonNegative());
+    // where the surface (or polygon) is at t = 0: the file's or the typed points' coordinates
+    // scaled, rotated, then translated, as preProcessDict's shapes (applied to the surface when
+    // the grid is built, geometry/SurfaceRegionMask.h; a motion moves it from there)
+    readShapeTransform(r, dimension, region.transform);
 }
 
 } // namespace
@@ -129,7 +143,7 @@ std::optional<RefinementSettings> readRefinementDict(const std::filesystem::path
                                    YamlDict::describeNode(regions.node(name)));
         YamlDict r = regions.subDict(name);
         r.onlyKeys({"box", "level", "motion", "distanceTo", "distance", "freeSurface", "band", "stl", "obj", "off",
-                    "polygon"});
+                    "polygon", "scale", "translate", "rotate"});
         if (r.has("band") && !r.has("freeSurface")) r.fail("band", "only meaningful with freeSurface: true");
         RefinementRegion region;
         region.name = name;
@@ -141,6 +155,7 @@ std::optional<RefinementSettings> readRefinementDict(const std::filesystem::path
             for (const char* k : {"box", "motion", "distanceTo", "distance", "stl", "obj", "off", "polygon"})
                 if (r.has(k))
                     r.fail(k, "a freeSurface region is given by its band alone: no box, motion, distanceTo or distance");
+            refuseTransform(r, "freeSurface", "it follows the free surface");
             region.kind = "freeSurface";
             region.distance = r.requireNumber("band", Range::positive());
         } else if (r.has("distanceTo")) {
@@ -151,6 +166,7 @@ std::optional<RefinementSettings> readRefinementDict(const std::filesystem::path
                 if (r.has(k)) r.fail(k, "a distanceTo region is defined by its patch and distance: no " + k);
             if (r.has("motion"))
                 r.fail("motion", "a distanceTo region follows its patch: no motion of its own");
+            refuseTransform(r, "distanceTo", "it follows its patch or body");
             region.kind = "distanceTo";
             region.target = r.requireString("distanceTo");
             if (region.target.empty())
@@ -162,6 +178,7 @@ std::optional<RefinementSettings> readRefinementDict(const std::filesystem::path
         } else {
             if (r.has("distance"))
                 r.fail("distance", "only meaningful with distanceTo or a surface region (a box region is given by its box)");
+            refuseTransform(r, "box", "give the box's corners directly");
             region.box = r.requireBox("box", dimension);
             if (r.has("motion")) region.motion = readMotion(r, dimension);
         }

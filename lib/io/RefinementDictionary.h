@@ -13,7 +13,8 @@
 //     wake:     {distanceTo: cylinder, distance: 0.2, level: 1}  # ... of body cylinder, moving with it
 //     surface:  {freeSurface: true, band: 0.1, level: 1}      # within 0.1 m of the free surface
 //     zone:     {stl: constant/triSurface/zone.stl, level: 1}  # inside a closed surface (3-D; obj, off too;
-//                                                              #   optional distance grows it, motion moves it)
+//                                                              #   optional distance grows it, motion moves it;
+//                                                              #   scale/rotate/translate as preProcessDict's)
 //     patch:    {polygon: [[0, 0], [1, 0], [0, 1]], level: 1}  # inside a simple polygon (2-D)
 // Every problem is an InputError naming the file, the line and the key.
 

@@ -346,3 +346,133 @@ TEST(SurfaceRegion, DistanceToABodyFollowsTheBodysParticles) {
     // where the body was, nothing is left
     EXPECT_EQ(R.targetLevel(Vec<2>{{0.5, 0.5}}, 0, 0), 0);
 }
+
+namespace {
+
+Vec<3> crossProduct(const Vec<3>& a, const Vec<3>& b) {
+    return Vec<3>{{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+
+// v turned by `degrees` about `axis` through the origin (right hand), with the unit quaternion
+// q = (w, u) = (cos(a/2), sin(a/2) k): q v q^-1 = v + 2 w (u x v) + 2 u x (u x v). Written
+// independently of the Rodrigues form geometry/SurfaceFile.cpp uses, so a wrong sign or
+// axis there shows.
+Vec<3> quaternionRotate(const Vec<3>& axis, double degrees, const Vec<3>& v) {
+    const double a = degrees * M_PI / 180;
+    const Vec<3> u = (std::sin(a / 2) / norm(axis)) * axis;
+    const Vec<3> uv = crossProduct(u, v);
+    return v + (2 * std::cos(a / 2)) * uv + 2.0 * crossProduct(u, uv);
+}
+
+} // namespace
+
+// refinementDict `scale`, `rotate`, `translate` on a closed surface (io/RefinementDictionary.h,
+// the preProcessDict shapes' reader io/ShapeTransformKeys.h): the unit cube [0, 1]^3 of the
+// STL, scaled by 0.5, turned 40 degrees about [1, 2, 3], moved by [0.3, 0.2, 0.1], and then
+// moved by a linear motion. The region must be the analytically transformed cube: x is inside
+// iff p = R^T (x - T - v t) / 0.5 lies in [0, 1]^3, and as scale, rotation and translation form
+// a similarity of ratio 0.5, the exact signed distance is 0.5 boxDistance(p). The cube's faces
+// are planar, so the triangulated solid is the cube itself, and the grid's only error is the
+// interpolation bound sqrt(3) * spacing (RegionMask.h; float storage adds ~1e-7 m): points
+// farther than that from the surface must be classified right. Points just inside and just
+// outside are placed at tol + spacing/4 from a face along its normal (away from the face's
+// edges, so the exact distance is that offset); a wrong order (say translation before scale)
+// or a wrong rotation moves the faces by far more than tol (they shift by ~0.1 m).
+TEST(SurfaceRegion, TransformedUnitCubeMatchesTheAnalyticallyTransformedCube) {
+    TempCase c("transform");
+    writeAsciiStl(c.dir / "constant/triSurface/zone.stl",
+                  geometry::tessellateBox({0, 0, 0}, {1, 1, 1}, 0.25, false, 0, "zone"));
+    const fs::path dict = c.dir / "system/refinementDict";
+    std::ofstream(dict) << "maxLevel: 1\n"
+                           "regions:\n"
+                           "  zone: {stl: constant/triSurface/zone.stl, level: 1, scale: 0.5,\n"
+                           "         rotate: {axis: [1, 2, 3], angle: 40}, translate: [0.3, 0.2, 0.1],\n"
+                           "         motion: {type: linear, velocity: [0.5, 0, 0]}}\n";
+    auto s = readRefinementDict(dict, 3);
+    ASSERT_TRUE(s);
+    std::vector<std::string> notes;
+    geometry::buildSurfaceRegionMasks(*s, dict, c.dir, 3, kSpacing, kMargin, notes);
+    ASSERT_TRUE(s->regions[0].mask);
+    RefinementRegions<3> R(s->regions);
+
+    const double scale = 0.5, angle = 40;
+    const Vec<3> axis{{1, 2, 3}}, T{{0.3, 0.2, 0.1}}, v{{0.5, 0, 0}};
+    const Vec<3> zero = Vec<3>::zero(), one{{1, 1, 1}};
+    auto place = [&](const Vec<3>& p, double t) { return quaternionRotate(axis, angle, scale * p) + T + t * v; };
+    auto exactDistance = [&](const Vec<3>& x, double t) {
+        const Vec<3> p = (1 / scale) * quaternionRotate(axis, -angle, x - T - t * v);
+        return scale * boxDistance(p, zero, one);
+    };
+    const double tol = std::sqrt(3.0) * kSpacing;
+    const double off = tol + 0.25 * kSpacing;   // world offset from a face
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> face(off / scale, 1 - off / scale), u(-0.2, 1.2);
+    int inside = 0, outside = 0;
+    for (double t : {0.0, 0.2}) {
+        for (int n = 0; n < 3000; ++n) {
+            // a point on face n % 6 of the file's cube, away from its edges by off / scale
+            const int a = (n % 6) / 2, side = n % 2;
+            Vec<3> p{{face(rng), face(rng), face(rng)}}, normal = zero;
+            p[a] = side;
+            normal[a] = side ? 1 : -1;
+            const Vec<3> in = place(p - (off / scale) * normal, t), out = place(p + (off / scale) * normal, t);
+            ASSERT_NEAR(exactDistance(in, t), -off, 1e-12);
+            ASSERT_NEAR(exactDistance(out, t), off, 1e-12);
+            EXPECT_EQ(R.targetLevel(in, t, 0), 1) << "t " << t << ": " << in[0] << " " << in[1] << " " << in[2];
+            EXPECT_EQ(R.targetLevel(out, t, 0), 0) << "t " << t << ": " << out[0] << " " << out[1] << " " << out[2];
+        }
+        // anywhere around the cube (its placed bounding box is within [-0.2, 1.2]^3 of the
+        // file's frame mapped forward): the grid against the exact distance
+        for (int n = 0; n < 10000; ++n) {
+            const Vec<3> x = place(Vec<3>{{u(rng), u(rng), u(rng)}}, t);
+            const double sd = exactDistance(x, t);
+            // (the grid answers out to reach = kMargin from the surface, +infinity beyond)
+            if (t == 0 && sd <= kMargin) EXPECT_LE(std::abs(s->regions[0].mask->signedDistance<3>(x) - sd), tol);
+            if (sd < -tol) {
+                EXPECT_EQ(R.targetLevel(x, t, 0), 1);
+                ++inside;
+            } else if (sd > tol) {
+                EXPECT_EQ(R.targetLevel(x, t, 0), 0);
+                ++outside;
+            }
+            if (sd < kMargin - tol) EXPECT_EQ(R.targetLevel(x, t, kMargin), 1);
+            if (sd > kMargin + tol) EXPECT_EQ(R.targetLevel(x, t, kMargin), 0);
+        }
+    }
+    EXPECT_GT(inside, 5000);   // about half of the samples: the sampled box is 1.4^3 of the cube's 1
+    EXPECT_GT(outside, 5000);
+    // the cube's centre, placed
+    EXPECT_EQ(R.targetLevel(place(Vec<3>{{0.5, 0.5, 0.5}}, 0), 0, 0), 1);
+}
+
+// 2-D: a polygon region (the unit square) scaled by 0.5, turned 30 degrees about z (axis left
+// out, as preProcessDict allows in 2-D) and moved by [0.4, 0.1]: points tol + spacing/4 inside
+// and outside its edges (tol = sqrt(2) spacing, the 2-D interpolation bound) are classified
+// as the analytically placed square says.
+TEST(SurfaceRegion, TransformedPolygonIn2DMatchesTheAnalyticallyPlacedSquare) {
+    TempCase c("transform2d");
+    const fs::path dict = c.dir / "system/refinementDict";
+    std::ofstream(dict) << "maxLevel: 1\n"
+                           "regions:\n"
+                           "  patch: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]], level: 1, scale: 0.5,\n"
+                           "          rotate: {angle: 30}, translate: [0.4, 0.1]}\n";
+    auto s = readRefinementDict(dict, 2);
+    ASSERT_TRUE(s);
+    std::vector<std::string> notes;
+    geometry::buildSurfaceRegionMasks(*s, dict, c.dir, 2, kSpacing, kMargin, notes);
+    RefinementRegions<2> R(s->regions);
+    const double a = 30 * M_PI / 180, scale = 0.5;
+    auto place = [&](double px, double py) {
+        return Vec<2>{{scale * (std::cos(a) * px - std::sin(a) * py) + 0.4, scale * (std::sin(a) * px + std::cos(a) * py) + 0.1}};
+    };
+    const double tol = std::sqrt(2.0) * kSpacing, off = (tol + 0.25 * kSpacing) / scale;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> edge(off, 1 - off);
+    for (int n = 0; n < 2000; ++n) {
+        const int k = n % 4;   // bottom, right, top, left edge of the file's square
+        const double q = edge(rng);
+        const double px[4] = {q, 1, q, 0}, py[4] = {0, q, 1, q}, nx[4] = {0, 1, 0, -1}, ny[4] = {-1, 0, 1, 0};
+        EXPECT_EQ(R.targetLevel(place(px[k] - off * nx[k], py[k] - off * ny[k]), 0, 0), 1) << n;
+        EXPECT_EQ(R.targetLevel(place(px[k] + off * nx[k], py[k] + off * ny[k]), 0, 0), 0) << n;
+    }
+}

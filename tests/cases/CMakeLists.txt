@@ -419,6 +419,18 @@ sph_case_check(refinement_surfaceRegion3D_mass refinement_surfaceRegion3D integr
   $<TARGET_FILE:sphCheck> massVR ${W}/refinement_surfaceRegion3D)
 sph_case_check(refinement_surfaceRegion3D_grid refinement_surfaceRegion3D integration
   grep -E "refinement region zone: signed-distance grid [0-9]+ x [0-9]+ x [0-9]+ nodes" ${W}/refinement_surfaceRegion3D/log.sphFoam)
+# The same sphere given as a transformed surface (docs/variable-resolution.md "surface regions"):
+# constant/triSurface/zoneMoved.stl holds zone.stl mapped by the inverse of scale 2, rotate 90
+# degrees about [1, 1, 0], translate [0.25, 0.15, 0.05] (a sphere of R 0.035 m about
+# (-0.0177, 0.0177, -0.0354)); the region's keys map it back onto zone.stl (to 1e-12 m), so the
+# same check, with the same bounds, must pass. Scaling, rotating and translating in any other
+# order, or about another axis, puts the sphere elsewhere and the check fails.
+sph_case_run(refinement_surfaceRegion3D_transformed integration ${S}/data/surfaceRegion3D
+  "system/refinementDict:regions={zone: {stl: constant/triSurface/zoneMoved.stl, level: 1, scale: 2, rotate: {axis: [1, 1, 0], angle: 90}, translate: [0.25, 0.15, 0.05]}}")
+sph_case_check(refinement_surfaceRegion3D_transformed_levels refinement_surfaceRegion3D_transformed integration
+  $<TARGET_FILE:checkRegionLevels> ${W}/refinement_surfaceRegion3D_transformed sphere 0.2 0.2 0.1 0.07 0.019 0.085 1)
+sph_case_check(refinement_surfaceRegion3D_transformed_mass refinement_surfaceRegion3D_transformed integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_surfaceRegion3D_transformed)
 # 2-D: the bodyForces2D tank at dp 0.05 with `distanceTo: obstacle` (the fixed 0.4 x 0.4 m body),
 # distance 0.1, square stencil, 0.05 s: every fluid particle more than DEPTH = dp/2 inside the
 # band (the point cloud of body-particle centres + dp/2 misses the true band by at most 0.01 m
@@ -438,6 +450,10 @@ sph_case_check(refinement_bodyRegion2D_mass refinement_bodyRegion2D integration
 add_test(NAME badInput_sphPreProcess_surfaceRegionMissing COMMAND ${S}/badInput.sh ${W}/badSurfaceRegion
   ${S}/data/surfaceRegion3D sphPreProcess "system/refinementDict:regions={zone: {stl: constant/triSurface/missing.stl, level: 1}}")
 set_tests_properties(badInput_sphPreProcess_surfaceRegionMissing PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+# ... and one whose scale is not positive (the transform keys, readShapeTransform)
+add_test(NAME badInput_sphPreProcess_surfaceRegionScale COMMAND ${S}/badInput.sh ${W}/badSurfaceRegionScale
+  ${S}/data/surfaceRegion3D sphPreProcess "system/refinementDict:regions={zone: {stl: constant/triSurface/zoneMoved.stl, level: 1, scale: 0}}")
+set_tests_properties(badInput_sphPreProcess_surfaceRegionScale PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 
 # ---- issue 4's hydrostatic tank in 3-D, each wall method (docs/boundary-conditions.md
 # "Hydrostatic tank, 3-D"): tests/cases/data/tank3D, still water 0.2 m deep in a 0.2 x 0.2 m box,

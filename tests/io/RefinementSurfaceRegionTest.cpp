@@ -6,6 +6,7 @@
 #include "core/InputError.h"
 #include "geometry/SurfaceRegionMask.h"
 #include "geometry/Tessellation.h"
+#include "io/CaseDictionaries.h"
 #include "io/RefinementDictionary.h"
 
 #include <gtest/gtest.h>
@@ -196,4 +197,99 @@ TEST(RefinementSurfaceRegion, DistanceToABodyResolvesAgainstBodyPatches) {
     auto m = *s;
     expectInputError([&] { resolveRefinementTargets(m, f, walls, {"cylinder"}, "", 0.005); }, f, 3,
                      "regions.wake.distanceTo", "re-run sphPreProcess", "body without ids");
+}
+
+// scale / rotate / translate of a surface region: read with preProcessDict's reader
+// (io/ShapeTransformKeys.h) into the region's transform, defaults the identity.
+TEST(RefinementSurfaceRegion, ReadsTheTransformOfASurfaceRegion) {
+    TempCase c;
+    writeCube(c.dir / "constant/triSurface/zone.stl");
+    const auto f = c.dict("  zone: {stl: constant/triSurface/zone.stl, level: 1, scale: 2,\n"
+                          "         rotate: {axis: [0, 1, 0], angle: 30}, translate: [0.1, 0.2, 0.3]}");
+    auto s = readRefinementDict(f, 3);
+    ASSERT_TRUE(s);
+    const ShapeSpec& t = s->regions[0].transform;
+    EXPECT_EQ(t.scale, 2);
+    EXPECT_EQ(t.rotateAxis, (Vector3{0, 1, 0}));
+    EXPECT_EQ(t.rotateAngle, 30);
+    EXPECT_EQ(t.translate, (Vector3{0.1, 0.2, 0.3}));
+    const auto g = c.dict("  zone: {stl: constant/triSurface/zone.stl, level: 1}");
+    auto u = readRefinementDict(g, 3);
+    ASSERT_TRUE(u);
+    EXPECT_EQ(u->regions[0].transform.scale, 1);
+    EXPECT_EQ(u->regions[0].transform.rotateAngle, 0);
+    EXPECT_EQ(u->regions[0].transform.translate, (Vector3{0, 0, 0}));
+    // 2-D polygon: rotation about z, axis left out; a clockwise axis [0, 0, -1] is kept
+    const auto h = c.dict("  patch: {polygon: [[0, 0], [1, 0], [0, 1]], level: 1, rotate: {axis: [0, 0, -1], angle: 15},\n"
+                          "          translate: [1, 2]}");
+    auto p = readRefinementDict(h, 2);
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->regions[0].transform.rotateAxis, (Vector3{0, 0, -1}));
+    EXPECT_EQ(p->regions[0].transform.translate, (Vector3{1, 2, 0}));
+}
+
+// Bad transform input: one InputError naming the file, the line of the offending key and the
+// key, with preProcessDict's message for the same mistake (the same reader). Each region spans
+// two lines so that the line is the key's own (4), not the region's (3).
+TEST(RefinementSurfaceRegion, BadTransformNamesFileLineAndKey) {
+    TempCase c;
+    writeCube(c.dir / "constant/triSurface/zone.stl");
+    struct Bad {
+        const char* what;
+        std::string keys;   // on line 4
+        int dimension;
+        std::string key;
+        std::string says;
+    };
+    const std::string stl = "  zone: {stl: constant/triSurface/zone.stl, level: 1,\n         ";
+    const std::string poly = "  zone: {polygon: [[0, 0], [1, 0], [0, 1]], level: 1,\n         ";
+    const std::vector<Bad> bad = {
+        {"zero scale", stl + "scale: 0}", 3, "regions.zone.scale", "> 0"},
+        {"negative scale", stl + "scale: -0.5}", 3, "regions.zone.scale", "> 0"},
+        {"scale not a number", stl + "scale: big}", 3, "regions.zone.scale", "expected"},
+        {"rotate not a mapping", stl + "rotate: 30}", 3, "regions.zone.rotate", "mapping"},
+        {"rotate without angle", stl + "rotate: {axis: [0, 0, 1]}}", 3, "regions.zone.rotate.angle", "missing"},
+        {"rotate without axis in 3-D", stl + "rotate: {angle: 30}}", 3, "regions.zone.rotate.axis", "missing"},
+        {"two-component axis in 3-D", stl + "rotate: {axis: [0, 1], angle: 30}}", 3, "regions.zone.rotate.axis",
+         "got 2 components"},
+        {"zero axis", stl + "rotate: {axis: [0, 0, 0], angle: 30}}", 3, "regions.zone.rotate.axis", "non-zero axis"},
+        {"2-D axis not z", poly + "rotate: {axis: [1, 0, 0], angle: 30}}", 2, "regions.zone.rotate.axis",
+         "2-D rotations turn about z"},
+        {"unknown key in rotate", stl + "rotate: {axis: [0, 0, 1], angle: 30, centre: [0, 0, 0]}}", 3,
+         "regions.zone.rotate.centre", "unknown key"},
+        {"unknown key", stl + "scal: 0.5}", 3, "regions.zone.scal", "unknown key"},
+        {"translate of the wrong dimension", stl + "translate: [1, 2]}", 3, "regions.zone.translate", "got 2 components"},
+        {"scale on a box region", "  zone: {box: {min: [0, 0, 0], max: [1, 1, 1]}, level: 1,\n         scale: 2}", 3,
+         "regions.zone.scale", "applies to surface regions"},
+        {"translate on a distanceTo region", "  zone: {distanceTo: tank, distance: 0.1, level: 1,\n         translate: [1, 0, 0]}",
+         3, "regions.zone.translate", "applies to surface regions"},
+        {"rotate on a freeSurface region", "  zone: {freeSurface: true, band: 0.1, level: 1,\n         rotate: {angle: 3}}", 3,
+         "regions.zone.rotate", "applies to surface regions"},
+    };
+    for (const auto& b : bad) {
+        const auto f = c.dict(b.keys);
+        expectInputError([&] { readRefinementDict(f, b.dimension); }, f, 4, b.key, b.says, b.what);
+    }
+
+    // The message (after "key '...': ") is preProcessDict's for the same transform on a wall.
+    auto message = [](const std::function<void()>& read) {
+        try {
+            read();
+        } catch (const InputError& e) {
+            const std::string w = e.what(), k = "key '" + e.key() + "': ";
+            return w.substr(w.find(k) + k.size());
+        }
+        return std::string("accepted");
+    };
+    for (const std::string keys : {"scale: 0", "rotate: 30", "rotate: {axis: [0, 0, 0], angle: 30}",
+                                   "rotate: {axis: [0, 0, 1], angle: 30, centre: [0, 0, 0]}", "translate: [1, 2]"}) {
+        const fs::path pre = c.dir / "system" / "preProcessDict";
+        std::ofstream(pre) << "dp: 0.02\nwalls:\n  obstacle: {stl: constant/triSurface/zone.stl, " << keys
+                           << "}\nfluid:\n  water: {box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}\n";
+        const std::string fromPre = message([&] { readPreProcessDict(pre, 3); });
+        const auto f = c.dict("  zone: {stl: constant/triSurface/zone.stl, level: 1, " + keys + "}");
+        const std::string fromRefine = message([&] { readRefinementDict(f, 3); });
+        EXPECT_NE(fromPre, "accepted") << keys;
+        EXPECT_EQ(fromRefine, fromPre) << keys;
+    }
 }
