@@ -139,6 +139,41 @@ public:
         return m;
     }
 
+    // forwardRanges clipped to the cells that meet the box |x - xi|_inf <= R (the variable-h
+    // loop: a refined particle's partners lie in a few of the cells sized for the largest
+    // support). Same ranges, in the same order, each one shortened or left out; the cell
+    // of c itself is always kept (range 0 starts at its first particle).
+    int forwardRangesWithin(std::int64_t c, const Vec<D>& xi, Real R, std::uint32_t* begin, std::uint32_t* end) const {
+        const std::uint32_t* s = start_.data();
+        const int k = k_;
+        int cc[D], lo[D], hi[D];
+        cellCoords(c, cc);
+        for (int a = 0; a < D; ++a) {
+            const Real xa = xi[comp_[a]];
+            const int l = coordOf(xa - R, a), u = coordOf(xa + R, a);
+            lo[a] = l > cc[a] - k ? (l < cc[a] ? l : cc[a]) : cc[a] - k;   // in [cc - k, cc]
+            hi[a] = u < cc[a] + k ? (u > cc[a] ? u : cc[a]) : cc[a] + k;   // in [cc, cc + k]
+        }
+        const std::int64_t layer = c - (c % (std::int64_t(n_[0]) * n_[1]));   // first cell of c's layer (0 in 2-D)
+        int m = 0;
+        begin[m] = s[c];
+        end[m++] = s[c - cc[0] + hi[0] + 1];
+        for (int y = cc[1] + 1; y <= hi[1]; ++y) {
+            const std::int64_t row = layer + std::int64_t(y) * n_[0];
+            begin[m] = s[row + lo[0]];
+            end[m++] = s[row + hi[0] + 1];
+        }
+        if constexpr (D == 3) {
+            for (int z = cc[2] + 1; z <= hi[2]; ++z)
+                for (int y = lo[1]; y <= hi[1]; ++y) {
+                    const std::int64_t row = (std::int64_t(z) * n_[1] + y) * n_[0];
+                    begin[m] = s[row + lo[0]];
+                    end[m++] = s[row + hi[0] + 1];
+                }
+        }
+        return m;
+    }
+
     // Cells per layer of the last (slowest) axis: layer L holds cells [L, L + 1) * layerCells().
     std::int64_t layerCells() const { return nCells_ / n_[D - 1]; }
 

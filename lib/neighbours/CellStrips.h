@@ -19,17 +19,22 @@ class CellStrips {
 public:
     explicit CellStrips(const CellGrid<D>& grid)
         : k_(grid.cellsPerRadius()), layers_(grid.cellsPerAxis()[D - 1]),
-          layerCells_(grid.layerCells()), count_((layers_ + k_ - 1) / k_) {}
+          layerCells_(grid.layerCells()), count_((layers_ + k_ - 1) / k_), start_(grid.cellStart().data()) {}
 
     int count() const { return count_; }
     // First cell of strip s; firstCell(count()) is one past the last cell.
     std::int64_t firstCell(int s) const { return std::int64_t(std::min(s * k_, layers_)) * layerCells_; }
+    // Particles of strip s are [firstParticle(s), firstParticle(s + 1)) in the sorted order
+    // (valid while the grid's sort is).
+    std::uint32_t firstParticle(int s) const { return start_[firstCell(s)]; }
+    std::uint32_t particleCount(int s) const { return firstParticle(s + 1) - firstParticle(s); }
 
 private:
     int k_;
     int layers_;
     std::int64_t layerCells_;
     int count_;
+    const std::uint32_t* start_;
 };
 
 // The position component the strips run along, for work spread over the box [lo, hi] (the
@@ -102,6 +107,12 @@ void runCellStrips(int strips, Zero&& zero, Pairs&& pairs, Finish&& finish, Cost
         }
         if (t + 1 < strips) finish(t + 1);
     }
+}
+
+// The same with each strip's particle count as its cost.
+template <int D, class Zero, class Pairs, class Finish>
+void runCellStrips(const CellStrips<D>& strips, Zero&& zero, Pairs&& pairs, Finish&& finish) {
+    runCellStrips(strips.count(), zero, pairs, finish, [&](int s) { return strips.particleCount(s); });
 }
 
 } // namespace sph

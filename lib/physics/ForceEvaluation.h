@@ -110,7 +110,6 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     if (grid.maxForwardRanges() > kMaxRanges) throw std::logic_error("evaluateForces: too many cells per search radius");
     const std::uint32_t* cellStart = grid.cellStart().data();
     const CellStrips<D> stripSet(grid);
-    const int strips = stripSet.count();
     auto firstCell = [&](int s) { return stripSet.firstCell(s); };
     const Real selfR2 = Real(1e-18) * support2;  // exactly coincident particles carry no gradient
 
@@ -129,10 +128,15 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
             const int nr = grid.forwardRanges(c, rb, re);
             // a DBC wall particle with no fluid cell around it has no pair (its density cannot
             // change); under LUST no wall particle is in the pair loop
-            const bool wetCell = inertWalls || grid.anyMarkedAroundCell(c);
+            // (asked at the cell's first wall particle: the test reads a stencil of cells)
+            int wetCell = -1;
             for (std::uint32_t i = b; i < e; ++i) {
                 const bool iFluid = type[i] == fluid;
-                if (!iFluid && (inertWalls || !wetCell)) continue;
+                if (!iFluid) {
+                    if constexpr (inertWalls) continue;
+                    if (wetCell < 0) wetCell = grid.anyMarkedAroundCell(c) ? 1 : 0;
+                    if (!wetCell) continue;
+                }
                 const Vec<D> xi = x[i];
                 const Vec<D> vi = v[i];
                 const Real rhoi = rho[i];
@@ -210,7 +214,7 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
     // A particle's sums are complete once its strip and the one before have run: then the
     // per-particle terms (LUST's fictitious particles, gravity) and the time-step maxima.
     auto finishStrip = [&](int s, Real& mu, Real& acc2, Real& cmax) {
-        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        const std::uint32_t b = stripSet.firstParticle(s), e = stripSet.firstParticle(s + 1);
         for (std::uint32_t i = b; i < e; ++i) {
             cmax = std::max(cmax, cs[i]);
             if (type[i] != fluid) {
@@ -231,7 +235,7 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
         }
     };
     auto zeroStrip = [&](int s) {
-        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        const std::uint32_t b = stripSet.firstParticle(s), e = stripSet.firstParticle(s + 1);
         for (std::uint32_t i = b; i < e; ++i) {
             acc[i] = Vec<D>::zero();
             drho[i] = 0;
@@ -241,9 +245,8 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
 #pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
     {
         runCellStrips(
-            strips, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
-            [&](int s) { finishStrip(s, maxMu, maxAcc2, maxC); },
-            [&](int s) { return cellStart[firstCell(s + 1)] - cellStart[firstCell(s)]; });
+            stripSet, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
+            [&](int s) { finishStrip(s, maxMu, maxAcc2, maxC); });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

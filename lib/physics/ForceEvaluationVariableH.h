@@ -17,16 +17,19 @@
 // The pair is cut at max(support_i, support_j): each kernel is zero beyond its own support.
 // The cell grid must be sized for the largest support in the set (the solver does this).
 //
+// Each pair is evaluated once and acts on both particles (the uniform loop's schedule: forward
+// half-stencil, strips of cell layers; docs/performance.md, "Fifth session").
+//
 // Candidates: the cells are sized for the largest support, so a refined particle scanning the
-// full (2k+1)^D stencil tests 4x (level 1) to 16x (level 2) as many candidates as it has
-// neighbours in 2-D. Each particle i scans instead only the cells that meet the box
-// |x - x_i|_inf <= R_i, R_i = max(support_i, reach(cell of x_i)) + skin, where reach(c) is the
-// largest support held by any cell within k cells of c (a max filter of the per-cell largest
-// support, prepareVariableHScales) and skin = k cellSize - largest support, the grid's margin
-// for the particles' move since the sort. A pair interacts when r_ij < max(support_i,
-// support_j); j's cell lies within k cells of i's whenever that holds, so reach >= support_j
-// and the box holds every partner. The pairs visited, and their order, are those of the full
-// stencil: the result is bit-identical, only candidates that fail the cut are skipped.
+// full forward stencil tests 4x (level 1) to 16x (level 2) as many candidates as it has
+// neighbours in 2-D. Each particle i scans instead only the cells of its forward stencil that
+// meet the box |x - x_i|_inf <= R_i, R_i = max(support_i, reach(cell of i)) + skin, where
+// reach(c) bounds the largest support held by any cell within k cells of c (the largest in the
+// 3^D blocks of k^D cells around c's block, prepareVariableHScales) and skin = k cellSize - largest support,
+// the grid's margin for the particles' move since the sort. A pair interacts when r_ij <
+// max(support_i, support_j); j's cell lies within k cells of i's whenever that holds, so
+// reach >= support_j and i's box holds j. The pairs visited, and their order, are those of
+// the full forward stencil: only candidates that fail the cut are skipped.
 //
 // The time-step quantities are returned normalised to h0 so that the solver's uniform formulae
 // give the most restrictive particle: maxAcc = max |a_i| h0/h_i (dt_f = sqrt(h0/maxAcc)),
@@ -40,6 +43,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace sph {
@@ -50,15 +54,35 @@ namespace sph {
 inline ArtificialViscosity viscosityAtH(const ArtificialViscosity& v, Real hij) { return {v.alpha, hij}; }
 inline LaminarViscosity viscosityAtH(const LaminarViscosity& v, Real) { return v; }
 
-// Per-particle scale factors of the variable-h loop, filled by prepareVariableHScales.
+// Per-particle scale factors of the variable-h loop, filled by prepareVariableHScales, and the
+// candidate reach per block of k^D cells (k = cells per search radius: a block is one largest
+// support wide, so every cell within k cells of a cell of block B lies in the 3^D blocks around B).
 struct VariableHScales {
     std::vector<Real> s;      // h0 / h_i
     std::vector<Real> sF;     // (h0 / h_i)^(D+2): the factor of F
     std::vector<Real> sup2;   // support(h_i)^2
-    std::vector<Real> reach2; // per cell: (largest support within k cells)^2
-    std::vector<Real> tmp;    // per cell: scratch of the max filter
+    std::vector<Real> reach2; // per block: (largest support in the 3^D blocks around it)^2
+    std::vector<Real> tmp;    // per block: scratch of the max filter
     Real skin = 0;            // k cellSize - largest support
+    int k = 1;
+    int cells[3] = {1, 1, 1};    // cells per grid axis
+    int blocks[3] = {1, 1, 1};   // blocks per grid axis
+    // The block holding cell c (cells numbered axis 0 fastest).
+    std::size_t blockOfCell(std::int64_t c, int D) const {
+        std::size_t b = 0, stride = 1;
+        for (int a = 0; a < D; ++a) {
+            const int ca = static_cast<int>(c % cells[a]);
+            c /= cells[a];
+            b += static_cast<std::size_t>(ca / k) * stride;
+            stride *= static_cast<std::size_t>(blocks[a]);
+        }
+        return b;
+    }
 };
+
+// Below this many particles the scale arrays are filled on one thread (a parallel region
+// costs more than the loop there).
+inline constexpr std::size_t kScalesParallelMin = 2000;
 
 template <int D>
 void prepareVariableHScales(const ParticleSet<D>& P, const CellGrid<D>& grid, Real h0, Real support0,
@@ -67,78 +91,100 @@ void prepareVariableHScales(const ParticleSet<D>& P, const CellGrid<D>& grid, Re
     sc.s.resize(n);
     sc.sF.resize(n);
     sc.sup2.resize(n);
-    Real maxSup2 = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Real s = h0 / P.h[i];
-        Real sF = s * s;
-        for (int k = 0; k < D; ++k) sF *= s;
-        const Real sup = support0 / s;
-        sc.s[i] = s;
-        sc.sF[i] = sF;
-        sc.sup2[i] = sup * sup;
-        maxSup2 = std::max(maxSup2, sup * sup);
-    }
-    // Per-cell largest support (particles are in cell order), then a separable max filter of
-    // half-width k along each axis: reach2[c] = max over the (2k+1)^D cells around c.
-    const std::size_t nc = static_cast<std::size_t>(grid.cellCount());
     const std::uint32_t* st = grid.cellStart().data();
-    sc.reach2.assign(nc, 0);
-    sc.tmp.resize(nc);
-    for (std::size_t c = 0; c < nc; ++c) {
-        Real m = 0;
-        for (std::uint32_t j = st[c]; j < st[c + 1]; ++j) m = std::max(m, sc.sup2[j]);
-        sc.reach2[c] = m;
-    }
     const int k = grid.cellsPerRadius();
     const int* na = grid.cellsPerAxis();
-    std::size_t stride = 1;
+    sc.k = k;
+    std::size_t nBlocks = 1;
     for (int a = 0; a < D; ++a) {
-        sc.tmp.swap(sc.reach2);
-        const std::int64_t len = na[a];
-        const std::size_t str = stride;
-        for (std::size_t c = 0; c < nc; ++c) {
-            const std::int64_t ca = static_cast<std::int64_t>((c / str) % static_cast<std::size_t>(len));
-            const std::int64_t d0 = ca - k > 0 ? -k : -ca;
-            const std::int64_t d1 = ca + k < len ? k : len - 1 - ca;
-            Real m = 0;
-            for (std::int64_t d = d0; d <= d1; ++d)
-                m = std::max(m, sc.tmp[static_cast<std::size_t>(static_cast<std::int64_t>(c) + d * static_cast<std::int64_t>(str))]);
-            sc.reach2[c] = m;
+        sc.cells[a] = na[a];
+        sc.blocks[a] = (na[a] + k - 1) / k;
+        nBlocks *= static_cast<std::size_t>(sc.blocks[a]);
+    }
+    sc.reach2.assign(nBlocks, 0);
+    sc.tmp.resize(nBlocks);
+    const Real* h = P.h.data();
+    Real* s = sc.s.data();
+    Real* sF = sc.sF.data();
+    Real* sup2 = sc.sup2.data();
+    Real maxSup2 = 0, minSup2 = std::numeric_limits<Real>::max();
+#pragma omp parallel for schedule(static) if (n >= kScalesParallelMin) reduction(max : maxSup2) reduction(min : minSup2)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Real si = h0 / h[i];
+        Real sFi = si * si;
+        for (int d = 0; d < D; ++d) sFi *= si;
+        const Real sup = support0 / si;
+        s[i] = si;
+        sF[i] = sFi;
+        sup2[i] = sup * sup;
+        maxSup2 = std::max(maxSup2, sup * sup);
+        minSup2 = std::min(minSup2, sup * sup);
+    }
+    // One h for all (a refined case before its first split): no reach exceeds a particle's own
+    // support, so reach 0 gives the same candidate boxes, without the filter.
+    if (n > 0 && maxSup2 != minSup2) {
+        // Largest support per block, one block layer of the last axis per task (particles are
+        // in cell order; cells numbered axis 0 fastest).
+        const int layersPerBlock = k, blockLayers = sc.blocks[D - 1];
+        const std::int64_t layerCells = grid.layerCells();
+        Real* bmax = sc.reach2.data();
+        const std::size_t blocksPerLayer = nBlocks / static_cast<std::size_t>(blockLayers);
+#pragma omp parallel for schedule(static) if (n >= kScalesParallelMin)
+        for (int bl = 0; bl < blockLayers; ++bl) {
+            Real* out = bmax + static_cast<std::size_t>(bl) * blocksPerLayer;
+            const int l1 = std::min((bl + 1) * layersPerBlock, na[D - 1]);
+            for (int l = bl * layersPerBlock; l < l1; ++l) {
+                const std::int64_t c0 = std::int64_t(l) * layerCells;
+                for (std::int64_t q = 0; q < layerCells; ++q) {
+                    const std::int64_t c = c0 + q;
+                    if (st[c] == st[c + 1]) continue;
+                    Real mc = 0;
+                    for (std::uint32_t j = st[c]; j < st[c + 1]; ++j) mc = std::max(mc, sup2[j]);
+                    // the block within the layer: axes 0 .. D-2 of cell q
+                    std::size_t b = 0, stride = 1;
+                    std::int64_t rest = q;
+                    for (int a = 0; a < D - 1; ++a) {
+                        b += static_cast<std::size_t>((rest % na[a]) / k) * stride;
+                        rest /= na[a];
+                        stride *= static_cast<std::size_t>(sc.blocks[a]);
+                    }
+                    out[b] = std::max(out[b], mc);
+                }
+            }
         }
-        stride *= static_cast<std::size_t>(len);
+        // separable max filter of half-width 1 block along each axis
+        std::size_t str = 1;
+        for (int a = 0; a < D; ++a) {
+            sc.tmp.swap(sc.reach2);
+            const std::int64_t len = sc.blocks[a];
+            const std::size_t outerCount = nBlocks / (str * static_cast<std::size_t>(len));
+            const Real* src = sc.tmp.data();
+            Real* dst = sc.reach2.data();
+            for (std::size_t outer = 0; outer < outerCount; ++outer)
+                for (std::int64_t ca = 0; ca < len; ++ca) {
+                    const std::size_t row = outer * static_cast<std::size_t>(len);
+                    Real* o = dst + (row + static_cast<std::size_t>(ca)) * str;
+                    const std::int64_t d0 = ca > 0 ? ca - 1 : 0, d1 = ca + 1 < len ? ca + 1 : len - 1;
+                    for (std::size_t in = 0; in < str; ++in) o[in] = 0;
+                    for (std::int64_t d = d0; d <= d1; ++d) {
+                        const Real* from = src + (row + static_cast<std::size_t>(d)) * str;
+                        for (std::size_t in = 0; in < str; ++in) o[in] = std::max(o[in], from[in]);
+                    }
+                }
+            str *= static_cast<std::size_t>(len);
+        }
     }
     sc.skin = std::max(Real(0), k * grid.cellSize() - std::sqrt(maxSup2));
 }
 
-// Calls fn(begin, end) for the particle range of each stencil row of the cells that meet the
-// box |x - xi|_inf <= R, in the order of CellGrid::forEachNeighbourRange (a subset of its cells).
-template <int D, class Fn>
-inline void forEachRangeWithin(const CellGrid<D>& g, const Vec<D>& xi, Real R, Fn&& fn) {
-    const int k = g.cellsPerRadius();
-    const int* n = g.cellsPerAxis();
-    const std::uint32_t* st = g.cellStart().data();
-    int lo[D], hi[D];
-    for (int a = 0; a < D; ++a) {
-        const int c = g.coord(xi, a);
-        const Real xa = xi[g.component(a)];   // a is a grid axis (CellGrid::setSlowAxis)
-        lo[a] = std::max(g.coordOf(xa - R, a), c - k);
-        hi[a] = std::min(g.coordOf(xa + R, a), c + k);
-    }
-    if constexpr (D == 2) {
-        for (int y = lo[1]; y <= hi[1]; ++y) {
-            const std::int64_t row = std::int64_t(y) * n[0];
-            fn(st[row + lo[0]], st[row + hi[0] + 1]);
-        }
-    } else {
-        for (int z = lo[2]; z <= hi[2]; ++z)
-            for (int y = lo[1]; y <= hi[1]; ++y) {
-                const std::int64_t row = (std::int64_t(z) * n[1] + y) * n[0];
-                fn(st[row + lo[0]], st[row + hi[0] + 1]);
-            }
-    }
-}
-
 // diffusion's coefficient must be 2 delta (per unit h c): the loop multiplies by h_ij cbar_ij.
+// Each pair is evaluated once, as in the uniform loop (ForceEvaluation.h: forward half-stencil,
+// strips of cell layers, the same thread-independent order): the pair's terms are
+//   continuity  i: m_j v_ij . x_ij F_j,   j: m_i v_ij . x_ij F_i   (F_k = F(r, h_k))
+//   pressure    a = -(p_i F_j + p_j F_i)/(rho_i rho_j) x_ij,  i gains m_j a, j loses m_i a
+//   viscosity   antisymmetric at h_ij with gradbar (F_i + F_j)/2, per unit partner mass
+//   diffusion   the policy's rate from each side, times h_ij cbar_ij
+// which are the gather form's terms summed in another order (round-off).
 template <int D, class Kernel, class Viscosity, class Diffusion>
 void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
                              const Diffusion& diffusion, const VariableHScales& sc, ForceResult<D>& out) {
@@ -158,90 +204,147 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
     const Real* s = sc.s.data();
     const Real* sF = sc.sF.data();
     const Real* sup2 = sc.sup2.data();
+    const Real* reach2 = sc.reach2.data();
+    Vec<D>* acc = out.acc.data();
+    Real* drho = out.drho.data();
     const Real h0 = in.prm.h;
     const Real eta2OverH2 = in.prm.eta2 / (h0 * h0);
     const Real support0 = kernel.support();
+    const Real skin = sc.skin;
     const Vec<D> g = in.prm.gravity;
     constexpr std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::fluid);
 
-    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxMu, maxAcc2, maxC)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec<D> xi = x[i];
-        const Vec<D> vi = v[i];
-        const Real rhoi = rho[i];
-        const Real pi = p[i];
-        const Real ci = cs[i];
-        const Real hi = hh[i];
-        const Real si = s[i];
-        const Real sFi = sF[i];
-        const Real sup2i = sup2[i];
-        const bool iFluid = type[i] == fluid;
-        if (!iFluid && !in.grid.anyMarkedNear(xi)) {  // a dry wall particle: nothing to do
-            out.acc[i] = Vec<D>::zero();
-            out.drho[i] = 0;
-            maxC = std::max(maxC, ci * si);
-            continue;
-        }
-        Vec<D> acc = Vec<D>::zero();
-        Real drho = 0;
-        Real muI = 0;
+    const CellGrid<D>& grid = in.grid;
+    constexpr int kMaxRanges = 64;
+    if (grid.maxForwardRanges() > kMaxRanges) throw std::logic_error("evaluateForcesVariableH: too many cells per search radius");
+    const std::uint32_t* cellStart = grid.cellStart().data();
+    const CellStrips<D> stripSet(grid);
+    const Real selfR2 = Real(1e-18) * support0 * support0;
 
-        // The same two passes as the uniform loop (ForceEvaluation.h): compaction, then work.
+    Real maxMu = 0, maxAcc2 = 0, maxC = 0;
+
+    auto pairsOfStrip = [&](int st) {
+        std::uint32_t rb[kMaxRanges], re[kMaxRanges];
         std::uint32_t batch[kBatch];
         Real batchR2[kBatch];
-        int nb = 0;
-        auto interact = [&]() {
-            for (int q = 0; q < nb; ++q) {
-                const std::uint32_t j = batch[q];
-                const Real r2 = batchR2[q];
-                const bool jFluid = type[j] == fluid;
-                const Vec<D> xij = xi - x[j];
-                const Real r = std::sqrt(r2);
-                const Real sj = s[j];
-                const Real Fj = sF[j] * kernel.F(r * sj);                   // grad W(x_ij, h_j) / x_ij
-                const Real Fi = sj == si ? Fj : sFi * kernel.F(r * si);     // grad W(x_ij, h_i) / x_ij
-                const Vec<D> vij = vi - v[j];
-                const Real vDotX = dot(vij, xij);
-                const Real mj = m[j];
-                drho += mj * vDotX * Fj;
-                if (!iFluid) continue;  // DBC wall: continuity only
-
-                const Real hij = Real(0.5) * (hi + hh[j]);
-                const Real Fbar = Real(0.5) * (Fi + Fj);
-                const Real invR2Eta2 = 1 / (r2 + eta2OverH2 * hij * hij);
-                PairContext<D> c{xij, vij, r2, invR2Eta2, Fbar, vDotX, rhoi, rho[j], ci, cs[j], mj};
-                acc -= (mj / (rhoi * rho[j]) * (pi * Fj + p[j] * Fi)) * xij;
-                viscosityAtH(visc, hij).addAcceleration(c, acc);
-                if (jFluid) drho += (hij * Real(0.5) * (ci + cs[j])) * diffusion.rate(c, g);
-                const Real mu = std::fabs(hij * vDotX * invR2Eta2);
-                muI = std::max(muI, mu);
+        Real muS = 0;
+        const std::int64_t c1 = stripSet.firstCell(st + 1);
+        for (std::int64_t c = stripSet.firstCell(st); c < c1; ++c) {
+            const std::uint32_t b = cellStart[c], e = cellStart[c + 1];
+            if (b == e) continue;
+            int wetCell = -1;   // asked at the cell's first wall particle (a stencil of cells)
+            const Real reach2c = reach2[sc.blockOfCell(c, D)];
+            for (std::uint32_t i = b; i < e; ++i) {
+                const bool iFluid = type[i] == fluid;
+                if (!iFluid) {   // a dry DBC wall particle (no fluid cell around): no pair
+                    if (wetCell < 0) wetCell = grid.anyMarkedAroundCell(c) ? 1 : 0;
+                    if (!wetCell) continue;
+                }
+                const Vec<D> xi = x[i];
+                const Vec<D> vi = v[i];
+                const Real rhoi = rho[i];
+                const Real pi = p[i];
+                const Real ci = cs[i];
+                const Real mi = m[i];
+                const Real hi = hh[i];
+                const Real si = s[i];
+                const Real sFi = sF[i];
+                const Real sup2i = sup2[i];
+                Vec<D> accI = Vec<D>::zero();
+                Real drhoI = 0;
+                int nb = 0;
+                auto interact = [&]() SPH_ALWAYS_INLINE {
+                    for (int q = 0; q < nb; ++q) {
+                        const std::uint32_t j = batch[q];
+                        const Real r2 = batchR2[q];
+                        const bool jFluid = type[j] == fluid;
+                        const Vec<D> xij = xi - x[j];
+                        const Vec<D> vij = vi - v[j];
+                        const Real r = std::sqrt(r2);
+                        const Real sj = s[j];
+                        const Real Fj = sF[j] * kernel.F(r * sj);                   // grad W(x_ij, h_j) / x_ij
+                        const Real Fi = sj == si ? Fj : sFi * kernel.F(r * si);     // grad W(x_ij, h_i) / x_ij
+                        const Real vDotX = dot(vij, xij);
+                        const Real mj = m[j], rhoj = rho[j], pj = p[j], cj = cs[j];
+                        drhoI += mj * vDotX * Fj;
+                        drho[j] += mi * vDotX * Fi;
+                        const Real hij = Real(0.5) * (hi + hh[j]);
+                        const Real Fbar = Real(0.5) * (Fi + Fj);
+                        const Real invR2Eta2 = 1 / (r2 + eta2OverH2 * hij * hij);
+                        // per unit mass of the partner (the viscosity policy with m_j = 1)
+                        const PairContext<D> pc{xij, vij, r2, invR2Eta2, Fbar, vDotX, rhoi, rhoj, ci, cj, Real(1)};
+                        Vec<D> a = (-(pi * Fj + pj * Fi) / (rhoi * rhoj)) * xij;
+                        viscosityAtH(visc, hij).addAcceleration(pc, a);
+                        if (iFluid) accI += mj * a;
+                        if (jFluid) acc[j] -= mi * a;
+                        if (iFluid && jFluid) {   // density diffusion: fluid pairs only, from each side
+                            const Real hc = hij * Real(0.5) * (ci + cj);
+                            drhoI += hc * diffusion.rate(PairContext<D>{xij, vij, r2, invR2Eta2, Fbar, vDotX, rhoi, rhoj, ci, cj, mj}, g);
+                            drho[j] += hc * diffusion.rate(PairContext<D>{-xij, -vij, r2, invR2Eta2, Fbar, vDotX, rhoj, rhoi, cj, ci, mi}, g);
+                        }
+                        // the CFL term of each fluid member, normalised to h0 (see the top)
+                        const Real sMu = iFluid ? (jFluid && sj > si ? sj : si) : sj;
+                        muS = std::max(muS, std::fabs(hij * vDotX * invR2Eta2) * sMu);
+                    }
+                    nb = 0;
+                };
+                // the candidate box (see the top): i's support, or the largest support near i
+                const Real Ri = std::sqrt(sup2i > reach2c ? sup2i : reach2c) + skin;
+                const int nr = grid.forwardRangesWithin(c, xi, Ri, rb, re);
+                auto scan = [&](auto partnerMustBeFluid) SPH_ALWAYS_INLINE {
+                    const Real self2 = selfR2;
+                    for (int r = 0; r < nr; ++r) {
+                        const std::uint32_t je = re[r];
+                        for (std::uint32_t j = r == 0 ? i + 1 : rb[r]; j < je; ++j) {
+                            const Real r2 = norm2(xi - x[j]);
+                            batch[nb] = j;
+                            batchR2[nb] = r2;
+                            const Real cut2 = sup2i > sup2[j] ? sup2i : sup2[j];
+                            bool take = (r2 < cut2) & (r2 > self2);
+                            if constexpr (decltype(partnerMustBeFluid)::value) take &= type[j] == fluid;
+                            nb += take;
+                            if (nb == kBatch) interact();
+                        }
+                    }
+                };
+                if (iFluid)
+                    scan(std::false_type{});
+                else
+                    scan(std::true_type{});   // DBC wall: wall-wall pairs carry nothing
+                interact();
+                acc[i] += accI;
+                drho[i] += drhoI;
             }
-            nb = 0;
-        };
-        const Real selfR2 = Real(1e-18) * support0 * support0;
-        const Real reach2i = sc.reach2[static_cast<std::size_t>(in.grid.cellOf(xi))];
-        const Real Ri = std::sqrt(sup2i > reach2i ? sup2i : reach2i) + sc.skin;
-        forEachRangeWithin(in.grid, xi, Ri, [&](std::uint32_t b, std::uint32_t e) {
-            for (std::uint32_t j = b; j < e; ++j) {
-                const Real r2 = norm2(xi - x[j]);
-                batch[nb] = j;
-                batchR2[nb] = r2;
-                const Real cut2 = sup2i > sup2[j] ? sup2i : sup2[j];
-                nb += (r2 < cut2) & (r2 > selfR2) & (iFluid | (type[j] == fluid));
-                if (nb == kBatch) interact();
-            }
-        });
-        interact();
-
-        if (iFluid) {
-            acc += g;
-            maxAcc2 = std::max(maxAcc2, norm2(acc) * si * si);
         }
-        maxMu = std::max(maxMu, muI * si);
-        maxC = std::max(maxC, ci * si);
-        out.acc[i] = acc;
-        out.drho[i] = drho;
+        return muS;
+    };
+
+    auto finishStrip = [&](int st, Real& acc2, Real& cmax) {
+        const std::uint32_t b = stripSet.firstParticle(st), e = stripSet.firstParticle(st + 1);
+        for (std::uint32_t i = b; i < e; ++i) {
+            cmax = std::max(cmax, cs[i] * s[i]);
+            if (type[i] != fluid) {
+                acc[i] = Vec<D>::zero();   // walls are not integrated
+                continue;
+            }
+            const Vec<D> a = acc[i] + g;
+            acc2 = std::max(acc2, norm2(a) * s[i] * s[i]);
+            acc[i] = a;
+        }
+    };
+    auto zeroStrip = [&](int st) {
+        const std::uint32_t b = stripSet.firstParticle(st), e = stripSet.firstParticle(st + 1);
+        for (std::uint32_t i = b; i < e; ++i) {
+            acc[i] = Vec<D>::zero();
+            drho[i] = 0;
+        }
+    };
+
+#pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
+    {
+        runCellStrips(
+            stripSet, zeroStrip, [&](int st) { maxMu = std::max(maxMu, pairsOfStrip(st)); },
+            [&](int st) { finishStrip(st, maxAcc2, maxC); });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

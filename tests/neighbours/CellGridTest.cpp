@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -113,6 +114,72 @@ TEST(CellGrid, ForwardRangesHoldEachPairOnceSlowAxisY3D) { checkForwardRanges<3>
 
 // The slow axis stays the last while the box spans kStripsEnough strips (k cells) along it, else
 // it is the one the box spans the most strips along; ties go to the last.
+// forwardRangesWithin (the variable-h loop: a particle's partners lie within its box
+// |x - x_i|_inf <= R_i): its candidates are those of the full forward ranges, in the same
+// order, less some; and they hold every forward partner inside the box. Boxes from a tenth
+// of the search radius to the full radius, cells of a quarter of it (the variable-h grid).
+template <int D>
+void checkForwardRangesWithin(int n, double support, unsigned seed, int cellsPerRadius, int slowAxis) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) {
+        lo[k] = -0.2;
+        hi[k] = 0.7 + 0.1 * k;
+    }
+    std::vector<Vec<D>> x(n);
+    for (auto& p : x)
+        for (int k = 0; k < D; ++k) p[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
+    CellGrid<D> grid;
+    grid.setup(lo, hi, support, cellsPerRadius);
+    grid.setSlowAxis(slowAxis);
+    std::vector<std::uint32_t> perm;
+    grid.sort(x, perm);
+    std::vector<Vec<D>> xs(n);
+    for (int i = 0; i < n; ++i) xs[i] = x[perm[i]];
+    const int m = grid.maxForwardRanges();
+    std::vector<std::uint32_t> b(m), e(m), bw(m), ew(m);
+    std::size_t full = 0, clipped = 0, partners = 0;
+    for (std::int64_t c = 0; c < grid.cellCount(); ++c) {
+        const int nr = grid.forwardRanges(c, b.data(), e.data());
+        for (std::uint32_t i = grid.cellStart()[c]; i < grid.cellStart()[c + 1]; ++i) {
+            const double R = support * (0.1 + 0.9 * u(rng));
+            const int nw = grid.forwardRangesWithin(c, xs[i], R, bw.data(), ew.data());
+            ASSERT_LE(nw, nr);
+            std::vector<std::uint32_t> seqFull, seqWithin;
+            for (int r = 0; r < nr; ++r)
+                for (std::uint32_t j = r == 0 ? i + 1 : b[r]; j < e[r]; ++j) seqFull.push_back(j);
+            for (int r = 0; r < nw; ++r)
+                for (std::uint32_t j = r == 0 ? i + 1 : bw[r]; j < ew[r]; ++j) seqWithin.push_back(j);
+            // a subsequence of the full candidates
+            std::size_t q = 0;
+            for (std::uint32_t j : seqWithin) {
+                while (q < seqFull.size() && seqFull[q] != j) ++q;
+                ASSERT_LT(q, seqFull.size()) << "candidate " << j << " of particle " << i << " not in the full ranges";
+                ++q;
+            }
+            // every forward partner inside the box is a candidate
+            std::set<std::uint32_t> cand(seqWithin.begin(), seqWithin.end());
+            for (std::uint32_t j : seqFull) {
+                bool inBox = norm2(xs[i] - xs[j]) < support * support;
+                for (int a = 0; a < D; ++a) inBox = inBox && std::fabs(xs[j][a] - xs[i][a]) <= R;
+                if (!inBox) continue;
+                ++partners;
+                ASSERT_TRUE(cand.count(j)) << "partner " << j << " of particle " << i << " missed";
+            }
+            full += seqFull.size();
+            clipped += seqWithin.size();
+        }
+    }
+    EXPECT_GT(partners, std::size_t(n) / 2);   // not vacuous
+    EXPECT_LT(clipped, full * 3 / 4);          // the boxes do cut candidates (mean R 0.55 radius)
+}
+
+TEST(CellGrid, ForwardRangesWithinKeepEveryPartnerInTheBox2D) { checkForwardRangesWithin<2>(3000, 0.05, 21, 4, 1); }
+TEST(CellGrid, ForwardRangesWithinKeepEveryPartnerInTheBoxSlowAxisX2D) { checkForwardRangesWithin<2>(3000, 0.05, 22, 4, 0); }
+TEST(CellGrid, ForwardRangesWithinKeepEveryPartnerInTheBox3D) { checkForwardRangesWithin<3>(4000, 0.09, 23, 4, 2); }
+TEST(CellGrid, ForwardRangesWithinKeepEveryPartnerInTheBoxSlowAxisY3D) { checkForwardRangesWithin<3>(4000, 0.09, 24, 4, 1); }
+
 TEST(CellGrid, BestStripAxisIsTheLongestExtent) {
     CellGrid<3> grid;
     grid.setup(Vec3{0, 0, 0}, Vec3{4, 2, 2}, 0.1, 2);   // strips 0.1 wide
