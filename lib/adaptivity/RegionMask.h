@@ -12,6 +12,7 @@
 // more than `reach` from the bounding box, hence more than reach outside the surface: it
 // returns +infinity.
 
+#include "adaptivity/MultilinearInterpolation.h"
 #include "core/Vec.h"
 
 #include <algorithm>
@@ -43,19 +44,7 @@ struct RegionMask {
             c[a] = std::min(int(std::floor(u)), std::max(count[a] - 2, 0));
             w[a] = count[a] > 1 ? u - c[a] : 0;
         }
-        Real s = 0;
-        for (int corner = 0; corner < (1 << D); ++corner) {
-            Real weight = 1;
-            std::size_t idx = 0, stride = 1;
-            for (int a = 0; a < D; ++a) {
-                const int bit = (corner >> a) & 1;
-                weight *= bit ? w[a] : 1 - w[a];
-                idx += std::size_t(std::min(c[a] + bit, count[a] - 1)) * stride;
-                stride *= std::size_t(count[a]);
-            }
-            if (weight != 0) s += weight * Real(distance[idx]);
-        }
-        return s;
+        return interpolateMultilinear<D>(distance.data(), count.data(), c, w);
     }
 };
 

@@ -30,6 +30,7 @@
 // bit-identical under any permutation, thread count or restart. Cost: O(particles + lattice
 // nodes) per call, no neighbour list.
 
+#include "adaptivity/MultilinearInterpolation.h"
 #include "core/ParticleSet.h"
 
 #include <algorithm>
@@ -137,18 +138,7 @@ public:
                 c[a] = std::min(static_cast<int>(s), n_[a] - 2);
                 w[a] = s - c[a];
             }
-            Real v = 0;
-            for (int corner = 0; corner < (1 << D); ++corner) {
-                Real wt = 1;
-                std::int64_t idx = 0, stride = 1;
-                for (int a = 0; a < D; ++a) {
-                    const int bit = (corner >> a) & 1;
-                    wt *= bit ? w[a] : 1 - w[a];
-                    idx += (c[a] + bit) * stride;
-                    stride *= n_[a];
-                }
-                v += wt * f_[static_cast<std::size_t>(idx)];
-            }
+            const Real v = interpolateMultilinear<D>(f_.data(), n_, c, w);
             hT[i] = std::max(hv_[i], v);
         }
     }
