@@ -2,6 +2,7 @@
 
 #include "boundary/LustBoundary.h"
 #include "boundary/LustFictitious.h"
+#include "boundary/LustFictitiousVariableH.h"
 #include "core/InputError.h"
 #include "functions/ParticleBuckets.h"
 #include "io/BoundaryParticlesFile.h"
@@ -9,6 +10,7 @@
 #include "kernels/QuinticSpline.h"
 #include "kernels/WendlandC2.h"
 #include "physics/ArtificialViscosity.h"
+#include "physics/ForceEvaluationVariableH.h"
 #include "physics/LaminarViscosity.h"
 
 #include <algorithm>
@@ -97,7 +99,10 @@ Real supportOf(const FunctionContext& ctx, Real h) {
 }
 
 // Every fluid particle (indices `fluid`, in id order) through the solver's addLustFictitious
-// with the case's kernel, its pair reactions sent to the wall particles (WallReactions).
+// with the case's kernel, its pair reactions sent to the wall particles (WallReactions). With
+// variable resolution a particle's fictitious particles are those of the variable-h loop
+// (addLustFictitiousVariableH: kernel, viscosity, eta^2 and lattice at the particle's own h and
+// mass); an unrefined particle (h = h0 and the base mass) goes through addLustFictitious as before.
 template <int D, class Kernel, class Viscosity>
 void react(const ParticleSet<D>& P, const std::vector<std::size_t>& fluid, const LustInput<D>& L,
            const PhysicsParameters<D>& prm, const Viscosity& visc, WallReactions<D>& out) {
@@ -110,8 +115,13 @@ void react(const ParticleSet<D>& P, const std::vector<std::size_t>& fluid, const
         Real drho = 0, mu = 0;
         Vec<D> a = Vec<D>::zero();
         out.mi = P.mass[i];
-        const SplitPairs<Viscosity, D> split{visc, &L, pi, P.x[i], &out};
-        addLustFictitious<D>(L, t, kernel, split, eos, prm.eta2, prm.h, P.x[i], P.v[i], rhoi, pi, ci, a, drho, mu);
+        const Real hi = P.h[i], si = prm.h / hi;
+        Real sFi = si * si;
+        for (int d = 0; d < D; ++d) sFi *= si;
+        const Real eta2i = si == 1 ? prm.eta2 : prm.eta2 / (prm.h * prm.h) * hi * hi;   // as the loop
+        const SplitPairs<Viscosity, D> split{viscosityAtH(visc, hi), &L, pi, P.x[i], &out};
+        addLustFictitiousVariableH<D>(L, t, kernel, kernel.support(), si, sFi, P.mass[i], split, eos, eta2i, hi, P.x[i],
+                                      P.v[i], rhoi, pi, ci, a, drho, mu);
     }
 }
 

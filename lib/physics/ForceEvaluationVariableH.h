@@ -36,6 +36,7 @@
 // maxSound = max c_i h0/h_i, maxMu = max mu_i h0/h_i (dt_cv = h0/(maxSound + maxMu), a lower
 // bound of min_i h_i/(c_i + mu_i)).
 
+#include "boundary/LustFictitiousVariableH.h"
 #include "physics/ArtificialViscosity.h"
 #include "physics/DensityDiffusion.h"
 #include "physics/ForceEvaluation.h"
@@ -185,7 +186,12 @@ void prepareVariableHScales(const ParticleSet<D>& P, const CellGrid<D>& grid, Re
 //   viscosity   antisymmetric at h_ij with gradbar (F_i + F_j)/2, per unit partner mass
 //   diffusion   the policy's rate from each side, times h_ij cbar_ij
 // which are the gather form's terms summed in another order (round-off).
-template <int D, class Kernel, class Viscosity, class Diffusion>
+// Wall modes (boundary/WallModes.h), as in the uniform loop: DBC wall particles take continuity
+// from their fluid neighbours; with LustWalls the wall particles are inert (never i, never a
+// partner) and each fluid particle adds its fictitious particles at its own resolution once its
+// pair sums are complete (boundary/LustFictitiousVariableH.h; an unrefined particle: the
+// uniform LUST's, to the bit).
+template <int D, class Kernel, class Viscosity, class Diffusion, class Walls = DbcWalls>
 void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
                              const Diffusion& diffusion, const VariableHScales& sc, ForceResult<D>& out) {
     const ParticleSet<D>& P = in.particles;
@@ -213,6 +219,13 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
     const Real skin = sc.skin;
     const Vec<D> g = in.prm.gravity;
     constexpr std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::fluid);
+    constexpr bool inertWalls = Walls::inertWalls;
+    [[maybe_unused]] LustInput<D> lust{};
+    if constexpr (inertWalls) {
+        if (!in.lust || !in.lust->field || !in.lust->wallAcc) throw std::logic_error("evaluateForcesVariableH: LUST input missing");
+        lust = *in.lust;
+    }
+    [[maybe_unused]] const TaitEquationOfState eos{in.prm.rho0, in.prm.gamma, in.prm.B, in.prm.c0};
 
     const CellGrid<D>& grid = in.grid;
     constexpr int kMaxRanges = 64;
@@ -237,6 +250,7 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
             for (std::uint32_t i = b; i < e; ++i) {
                 const bool iFluid = type[i] == fluid;
                 if (!iFluid) {   // a dry DBC wall particle (no fluid cell around): no pair
+                    if constexpr (inertWalls) continue;   // LUST: no wall particle in the pair loop
                     if (wetCell < 0) wetCell = grid.anyMarkedAroundCell(c) ? 1 : 0;
                     if (!wetCell) continue;
                 }
@@ -307,10 +321,10 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
                         }
                     }
                 };
-                if (iFluid)
+                if (iFluid && !inertWalls)
                     scan(std::false_type{});
                 else
-                    scan(std::true_type{});   // DBC wall: wall-wall pairs carry nothing
+                    scan(std::true_type{});   // DBC wall: wall-wall pairs carry nothing; LUST: fluid partners only
                 interact();
                 acc[i] += accI;
                 drho[i] += drhoI;
@@ -319,15 +333,29 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
         return muS;
     };
 
-    auto finishStrip = [&](int st, Real& acc2, Real& cmax) {
+    // A particle's sums are complete once its strip and the one before have run: then LUST's
+    // fictitious particles, gravity and the time-step maxima (normalised to h0, see the top).
+    auto finishStrip = [&](int st, [[maybe_unused]] Real& mu, Real& acc2, Real& cmax) {
         const std::uint32_t b = stripSet.firstParticle(st), e = stripSet.firstParticle(st + 1);
         for (std::uint32_t i = b; i < e; ++i) {
             cmax = std::max(cmax, cs[i] * s[i]);
             if (type[i] != fluid) {
                 acc[i] = Vec<D>::zero();   // walls are not integrated
+                if constexpr (inertWalls) lust.wallAcc[i] = Vec<D>::zero();
                 continue;
             }
-            const Vec<D> a = acc[i] + g;
+            Vec<D> a = acc[i];
+            if constexpr (inertWalls) {
+                // kernel, viscosity and eta^2 at h_i (the uniform loop's prm.eta2 when h_i = h0)
+                const Real hi = hh[i];
+                const Real eta2i = s[i] == 1 ? in.prm.eta2 : eta2OverH2 * hi * hi;
+                Real dr = drho[i], muI = 0;
+                addLustFictitiousVariableH<D>(lust, i, kernel, support0, s[i], sF[i], m[i], viscosityAtH(visc, hi), eos,
+                                              eta2i, hi, x[i], v[i], rho[i], p[i], cs[i], a, dr, muI);
+                drho[i] = dr;
+                mu = std::max(mu, muI * s[i]);
+            }
+            a += g;
             acc2 = std::max(acc2, norm2(a) * s[i] * s[i]);
             acc[i] = a;
         }
@@ -344,7 +372,7 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
     {
         runCellStrips(
             stripSet, zeroStrip, [&](int st) { maxMu = std::max(maxMu, pairsOfStrip(st)); },
-            [&](int st) { finishStrip(st, maxAcc2, maxC); });
+            [&](int st) { finishStrip(st, maxMu, maxAcc2, maxC); });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

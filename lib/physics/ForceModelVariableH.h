@@ -14,4 +14,10 @@ template <int D>
 std::unique_ptr<ForceModel<D>> makeVariableHForceModel(const Schemes& schemes, const ViscositySettings& viscosity,
                                                        const PhysicsParameters<D>& prm);
 
+// The LUST wall mode's instantiations (ForceModelVariableHLust2D.cpp, ForceModelVariableHLust3D.cpp);
+// makeVariableHForceModel dispatches to it for boundary: lust (INTEGRAL is refused: no model).
+template <int D>
+std::unique_ptr<ForceModel<D>> makeVariableHLustForceModel(const Schemes& schemes, const ViscositySettings& viscosity,
+                                                           const PhysicsParameters<D>& prm);
+
 } // namespace sph

@@ -7,7 +7,12 @@ namespace sph {
 template <>
 std::unique_ptr<ForceModel<2>> makeVariableHForceModel<2>(const Schemes& s, const ViscositySettings& v,
                                                            const PhysicsParameters<2>& prm) {
-    return buildVariableHForceModel<2>(s, v, prm);
+    switch (s.boundary) {
+        case BoundaryType::dbc: return buildVariableHForceModel<2, DbcWalls>(s, v, prm);
+        case BoundaryType::lust: return makeVariableHLustForceModel<2>(s, v, prm);
+        case BoundaryType::integral: break;   // refused (io/CaseDictionaries.cpp readCase)
+    }
+    return nullptr;
 }
 
 } // namespace sph

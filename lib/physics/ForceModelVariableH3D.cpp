@@ -7,7 +7,12 @@ namespace sph {
 template <>
 std::unique_ptr<ForceModel<3>> makeVariableHForceModel<3>(const Schemes& s, const ViscositySettings& v,
                                                            const PhysicsParameters<3>& prm) {
-    return buildVariableHForceModel<3>(s, v, prm);
+    switch (s.boundary) {
+        case BoundaryType::dbc: return buildVariableHForceModel<3, DbcWalls>(s, v, prm);
+        case BoundaryType::lust: return makeVariableHLustForceModel<3>(s, v, prm);
+        case BoundaryType::integral: break;   // refused (io/CaseDictionaries.cpp readCase)
+    }
+    return nullptr;
 }
 
 } // namespace sph

@@ -54,6 +54,13 @@ add_test(NAME threads_identical_2D COMMAND ${S}/threads.sh ${W}/threads_2D ${T}/
 add_test(NAME threads_identical_3D COMMAND ${S}/threads.sh ${W}/threads_3D ${T}/damBreak/damBreak3D 0.02
   system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.01)
 set_tests_properties(threads_identical_2D threads_identical_3D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+# variable resolution with LUST walls: refined particles at the floor and the right wall, whose
+# fictitious sums are added per particle after its pair sums (ForceEvaluationVariableH.h)
+add_test(NAME threads_identical_VR_lust COMMAND ${S}/threads.sh ${W}/threads_VR_lust ${T}/stillWater/stillWater2D 0.1
+  system/sphSchemes:boundary=lust system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05
+  system/refinementDict:maxLevel=1 "system/refinementDict:regions={corner: {box: {min: [1.0, -0.1], max: [2.1, 2.0]}, level: 1}}"
+  "system/refinementDict:splitting={stencil: square}")
+set_tests_properties(threads_identical_VR_lust PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 
 # ---- purgeWrite keeps the newest folders (and 0), and the pvd follows
 add_test(NAME purgeWrite COMMAND ${S}/purge.sh ${W}/purgeWrite ${T}/damBreak/damBreak2D system/preProcessDict:dp=0.05)
@@ -78,6 +85,11 @@ add_test(NAME badInput_sphFoam_refinement COMMAND ${S}/badInput.sh ${W}/bad3 ${T
   system/refinementDict:maxLevel=9)
 set_tests_properties(badInput_sphFoam_unknownKey badInput_sphPreProcess_negativeDp badInput_sphFoam_refinement PROPERTIES LABELS integration
   ENVIRONMENT "${ENV_VARS}")
+# variable resolution with INTEGRAL walls is refused, naming system/sphSchemes and its key `boundary`
+# (DBC and LUST run: docs/boundary-conditions.md, "Variable resolution with LUST walls")
+add_test(NAME badInput_sphFoam_refinementIntegral COMMAND ${S}/badInput.sh ${W}/bad3i ${T}/damBreak/damBreak2DRefined
+  sphFoam system/sphSchemes:boundary=integral)
+set_tests_properties(badInput_sphFoam_refinementIntegral PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 
 # ---- bad geometry through sphPreProcess (issue 3): an open mesh, a missing surface file, fluid
 #      entirely inside a wall, dp = 0; one line naming the file, the case untouched
@@ -163,6 +175,14 @@ add_test(NAME restart_refinement_verlet COMMAND ${S}/restart.sh ${W}/restart_ref
   "system/refinementDict:regions={sweep: {box: {min: [0.2, 0.15], max: [0.6, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
   "system/refinementDict:splitting={stencil: square}")
 set_tests_properties(restart_refinement restart_refinement_verlet PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+# the same with LUST walls and the box starting in the left wall and the floor (daughters next to
+# both take fictitious particles at their own spacing: boundary/LustFictitiousVariableH.h)
+add_test(NAME restart_refinement_lust COMMAND ${S}/restart.sh ${W}/restart_refinement_lust ${T}/stillWater/stillWater2D 0.1 0.2
+  system/sphSchemes:boundary=lust system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={sweep: {box: {min: [-0.1, -0.1], max: [0.4, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
+  "system/refinementDict:splitting={stencil: square}")
+set_tests_properties(restart_refinement_lust PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 # physics: stillWater2D variant VR1 (one level of refinement in the right part of the tank,
 # system/refinementDict.VR1) at dp 0.05 for 5 s (about 17,000 steps, a few minutes on one
 # thread): pressure along a coarse vertical line (x = 0.5) and one through both resolutions
@@ -190,6 +210,60 @@ sph_case_check(physics_stillWater2D_VR1_mass physics_stillWater2D_VR1 physics
   $<TARGET_FILE:sphCheck> massVR ${W}/physics_stillWater2D_VR1)
 sph_case_check(physics_stillWater2D_VR1_inside physics_stillWater2D_VR1 physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D_VR1 0 0 2 2)
+# The same VR1 run with LUST walls (docs/boundary-conditions.md, "Variable resolution with LUST
+# walls"): mass through the splits, fluid inside the tank, the mixed line within the 5 %.
+# Measured at 5 s: mixed line (x = 1.5) 2.86 %, coarse line (x = 0.5) 6.58 % (its top two rows,
+# 0.17-0.22 m under the surface; 1.4-2.5 % below), largest speed 1.885 % of sqrt(g H). The
+# coarse line misses the 5 %, so its check is `target` only (never loosened): the uniform LUST
+# run at this dp (no refinement) swings on that line too, 2.79 % at 5 s but 7.79 % at 4 s
+# (VR1 + LUST: 7.83, 6.11, 9.36, 6.58 % at 2, 3, 4, 5 s). In VR1 no refined particle reaches a
+# wall (the region keeps 0.15 m off them): refinement_lustWalls2D below is the case where they do.
+add_test(NAME physics_stillWater2D_VR1_lust COMMAND ${S}/runVariant.sh ${W}/physics_stillWater2D_VR1_lust
+  ${T}/stillWater/stillWater2D VR1 system/sphSchemes:boundary=lust system/preProcessDict:dp=0.05
+  system/controlDict:writeInterval=1)
+set_tests_properties(physics_stillWater2D_VR1_lust PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
+  FIXTURES_SETUP physics_stillWater2D_VR1_lust)
+sph_case_check(physics_stillWater2D_VR1_lust_mixedLine physics_stillWater2D_VR1_lust physics
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_lust 5 1.5 0.05 1)
+sph_case_check(physics_stillWater2D_VR1_lust_mass physics_stillWater2D_VR1_lust physics
+  $<TARGET_FILE:sphCheck> massVR ${W}/physics_stillWater2D_VR1_lust)
+sph_case_check(physics_stillWater2D_VR1_lust_inside physics_stillWater2D_VR1_lust physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D_VR1_lust 0 0 2 2)
+sph_case_check(target_stillWater2D_VR1_lust_coarseLine physics_stillWater2D_VR1_lust target
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_lust 5 0.5 0.05 0.02)
+sph_case_check(target_stillWater2D_VR1_lust_mixedLine physics_stillWater2D_VR1_lust target
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_lust 5 1.5 0.05 0.02)
+# Refined particles at LUST walls: one level over the right half of the still tank down to the
+# floor and into the right wall (dp 0.05, 2 s, about 40 s on one thread), so daughters next to
+# the floor and the right wall take fictitious particles at their own spacing dp/2
+# (boundary/LustFictitiousVariableH.h). Checked: no fluid outside the tank, mass through the
+# splits, pressure on x = 1.5 (refined from the floor to the surface) within 5 % at 2 s, and the
+# forces function objects (tankForces.sh: whole tank and floor carry the weight within 2 %, the
+# left wall the hydrostatic thrust within 3 %; offline rows equal to the runtime ones), which
+# compute each refined particle's fictitious pairs at its own resolution as the solver does.
+# Measured: 2.29 % at 2 s (4.42 % at 1 s; DBC on the same case 1.51 % and 2.04 %); lowest
+# refined particle 0.0128 m above the floor at 2 s and the rightmost 0.0128 m from the right
+# wall (dp_i/2 = 0.0125; docs/boundary-conditions.md); forces at 2 s: tank -0.115 %, floor
+# -0.157 %, left wall +0.518 %, offline difference 0 at 0.5-2 s. (Offline from t = 0.5: the 0
+# folder holds the state before the initial refinement, the runtime row at t = 0 the one after.)
+add_test(NAME refinement_lustWalls2D COMMAND ${S}/tankForces.sh --run ${W}/refinement_lustWalls2D
+  ${T}/stillWater/stillWater2D system/sphSchemes:boundary=lust system/preProcessDict:dp=0.05
+  system/controlDict:endTime=2 system/controlDict:writeInterval=0.5 system/refinementDict:enabled=true
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={corner: {box: {min: [1.0, -0.1], max: [2.1, 2.0]}, level: 1}}"
+  "system/refinementDict:splitting={stencil: square}" system/refinementDict:coalescing=true)
+set_tests_properties(refinement_lustWalls2D PROPERTIES LABELS physics ENVIRONMENT "${ENV_VARS}"
+  FIXTURES_SETUP refinement_lustWalls2D)
+sph_case_check(refinement_lustWalls2D_tankForce refinement_lustWalls2D physics
+  ${S}/tankForces.sh --runtime ${W}/refinement_lustWalls2D 2 tank floor left)
+sph_case_check(refinement_lustWalls2D_offlineMatch refinement_lustWalls2D physics
+  ${S}/tankForces.sh --offlineMatch ${W}/refinement_lustWalls2D -noZero)
+sph_case_check(refinement_lustWalls2D_inside refinement_lustWalls2D physics
+  $<TARGET_FILE:sphCheck> inside ${W}/refinement_lustWalls2D 0 0 2 2)
+sph_case_check(refinement_lustWalls2D_mass refinement_lustWalls2D physics
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_lustWalls2D)
+sph_case_check(refinement_lustWalls2D_hydrostatic refinement_lustWalls2D physics
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/refinement_lustWalls2D 2 1.5 0.05 1)
 # long: VR1 and VR2 at the tutorial's dp 0.025, 5 s, the same checks (not run in this session:
 # the speed bound of 1, report only, until they have been measured)
 foreach(v VR1 VR2)
@@ -215,6 +289,16 @@ sph_case_check(refinement_damBreak3D_mass refinement_damBreak3D integration
   $<TARGET_FILE:sphCheck> massVR ${W}/refinement_damBreak3D)
 sph_case_check(refinement_damBreak3D_inside refinement_damBreak3D integration
   $<TARGET_FILE:sphCheck> inside ${W}/refinement_damBreak3D 0 0 0 1.62 0.66 0.6)
+# the same with LUST walls: the 3-D variable-h LUST loop in sphFoam (icosahedron daughters, n = 2
+# fictitious lattice, boundary/LustFictitiousVariableH.h), mass conserved, fluid inside the tank
+sph_case_run(refinement_damBreak3D_lust integration ${T}/damBreak/damBreak3D
+  system/sphSchemes:boundary=lust system/preProcessDict:dp=0.05 system/controlDict:endTime=0.1
+  system/controlDict:writeInterval=0.05 system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={front: {box: {min: [0.1, 0.1, 0.05], max: [0.6, 0.56, 0.4]}, level: 1, motion: {type: linear, velocity: [2.0, 0, 0]}}}")
+sph_case_check(refinement_damBreak3D_lust_mass refinement_damBreak3D_lust integration
+  $<TARGET_FILE:sphCheck> massVR ${W}/refinement_damBreak3D_lust)
+sph_case_check(refinement_damBreak3D_lust_inside refinement_damBreak3D_lust integration
+  $<TARGET_FILE:sphCheck> inside ${W}/refinement_damBreak3D_lust 0 0 0 1.62 0.66 0.6)
 
 # ---- INTEGRAL (semi-analytical) walls (docs/boundary-conditions.md "INTEGRAL")
 # physics: still water 0.5 m deep in a 0.6 m tank, dp 0.02, 2 s, h/dp 4 (the case's sphSchemes):

@@ -18,6 +18,9 @@
 # folder from state.h5 and constant/, and each offline row must equal the runtime row of the
 # same time: the same code on the same (double-precision) state, so they differ only by the
 # csv's 10 significant digits (a relative 5e-10); tolerance 1e-9 of the row's largest value.
+# tankForces.sh --offlineMatch CASE -noZero: the same from the first time after 0 (a run with
+# variable resolution: its 0 folder holds the state before the initial refinement, its runtime
+# row at t = 0 the state after it).
 set -euo pipefail
 here=$(cd "${0%/*}" && pwd)
 if [ "$1" = --run ]; then
@@ -55,7 +58,7 @@ if [ "$1" = --runtime ]; then
     exit $status
 fi
 if [ "$1" = --offlineMatch ]; then
-    c=$2
+    c=$2; shift 2   # the rest goes to sphPostProcess (-noZero)
     cat > "$c/offlineForcesDict" <<DICT
 offlineTank:  {type: forces, patches: [tank], CofR: [1, 0]}
 offlineFloor: {type: forces, patches: [tank.bottom], CofR: [1, 0]}
@@ -64,11 +67,12 @@ DICT
     status=0
     for f in Tank Floor Left; do
         rm -rf "$c/postProcessing/offline$f"
-        "$SPH_BIN/sphPostProcess" -case "$c" -func offline$f -dict "$c/offlineForcesDict" > "$c/log.sphPostProcess.offline$f" 2>&1 \
+        "$SPH_BIN/sphPostProcess" -case "$c" -func offline$f -dict "$c/offlineForcesDict" "$@" > "$c/log.sphPostProcess.offline$f" 2>&1 \
             || { tail -5 "$c/log.sphPostProcess.offline$f"; exit 1; }
         lc=$(echo $f | tr A-Z a-z)
         echo "offline$f against ${lc}Forces:"
-        "$SPH_CHECK" forcesMatch "$c/postProcessing/${lc}Forces/0/forces.csv" "$c/postProcessing/offline$f/0/forces.csv" 1e-9 || status=1
+        out=$(ls -d "$c/postProcessing/offline$f"/*/ | head -1)   # 0/, or the first time with -noZero
+        "$SPH_CHECK" forcesMatch "$c/postProcessing/${lc}Forces/0/forces.csv" "${out}forces.csv" 1e-9 || status=1
     done
     exit $status
 fi

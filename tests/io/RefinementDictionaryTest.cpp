@@ -272,7 +272,7 @@ TEST(RefinementDictionary, ReadCaseCarriesItAndRefusesWhatItCannotRun) {
         t.write("system/refinementDict", "enabled: false\n");
         EXPECT_FALSE(readCase(t.dir, true, false).refinement.has_value());
     }
-    for (const char* schemes : {"kernel: cubicSpline\n", "boundary: lust\n"}) {
+    for (const char* schemes : {"kernel: cubicSpline\n"}) {
         TempDir t;
         writeCase(t, schemes);
         const auto f = t.write("system/refinementDict", kGood);
@@ -282,6 +282,23 @@ TEST(RefinementDictionary, ReadCaseCarriesItAndRefusesWhatItCannotRun) {
         } catch (const InputError& e) {
             EXPECT_EQ(e.file(), f.string());
             EXPECT_NE(std::string(e.what()).find("sphSchemes"), std::string::npos) << e.what();
+        }
+    }
+    // walls: dbc and lust run with variable resolution, integral is refused naming sphSchemes'
+    // key `boundary` (docs/boundary-conditions.md, "Variable resolution with LUST walls")
+    {
+        TempDir t;
+        writeCase(t, "boundary: lust\n");
+        t.write("system/refinementDict", kGood);
+        EXPECT_TRUE(readCase(t.dir, true, false).refinement.has_value());
+        writeCase(t, "boundary: integral\n");
+        try {
+            readCase(t.dir, true, false);
+            ADD_FAILURE() << "boundary: integral accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), (t.dir / "system" / "sphSchemes").string());
+            EXPECT_EQ(e.key(), "boundary");
+            EXPECT_EQ(e.line(), 1);
         }
     }
 }
