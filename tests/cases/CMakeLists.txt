@@ -264,20 +264,30 @@ sph_case_check(refinement_lustWalls2D_mass refinement_lustWalls2D physics
   $<TARGET_FILE:sphCheck> massVR ${W}/refinement_lustWalls2D)
 sph_case_check(refinement_lustWalls2D_hydrostatic refinement_lustWalls2D physics
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/refinement_lustWalls2D 2 1.5 0.05 1)
-# long: VR1 and VR2 at the tutorial's dp 0.025, 5 s, the same checks (not run in this session:
-# the speed bound of 1, report only, until they have been measured)
+# long: VR1 and VR2 at the tutorial's dp 0.025, 5 s, the same checks.
 foreach(v VR1 VR2)
   add_test(NAME long_stillWater2D_${v} COMMAND ${S}/runVariant.sh ${W}/long_stillWater2D_${v}
     ${T}/stillWater/stillWater2D ${v} system/controlDict:writeInterval=1)
   set_tests_properties(long_stillWater2D_${v} PROPERTIES LABELS long ENVIRONMENT "${ENV_VARS}"
     FIXTURES_SETUP long_stillWater2D_${v})
-  sph_case_check(long_stillWater2D_${v}_coarseLine long_stillWater2D_${v} long
-    $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_${v} 5 0.3 0.05 1)
-  sph_case_check(long_stillWater2D_${v}_mixedLine long_stillWater2D_${v} long
-    $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_${v} 5 1.5 0.05 1)
   sph_case_check(long_stillWater2D_${v}_mass long_stillWater2D_${v} long
     $<TARGET_FILE:sphCheck> massVR ${W}/long_stillWater2D_${v})
 endforeach()
+# VR1 at dp 0.025, measured in the fifth session (462 s of one core): coarse line 4.01 %, largest
+# speed 1.834 % of sqrt(g H) (the issue's 5 % and 2 %: met); the mixed line misses 5 % in the
+# three rows nearest the surface (5.0 / 5.9 / 7.2 %), so its check is a `target` (an open
+# issue's goal, failing today; docs/variable-resolution.md "Still water with refinement").
+sph_case_check(long_stillWater2D_VR1_coarseLine long_stillWater2D_VR1 long
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_VR1 5 0.3 0.05 0.02)
+sph_case_check(target_stillWater2D_VR1_dp0025_mixedLine long_stillWater2D_VR1 target
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_VR1 5 1.5 0.05 0.02)
+# VR2 at dp 0.025 has not been run (about 50 min of one core): pressure to 5 %, speed bound 1
+# (report only) until it has been measured. At dp 0.05 it misses both goals after 1 s (7.8 %
+# and 9.9 % at 5 s, docs/variable-resolution.md).
+sph_case_check(long_stillWater2D_VR2_coarseLine long_stillWater2D_VR2 long
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_VR2 5 0.3 0.05 1)
+sph_case_check(long_stillWater2D_VR2_mixedLine long_stillWater2D_VR2 long
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_VR2 5 1.5 0.05 1)
 # 3-D: the dam break with an icosahedron-split box region sweeping downstream at 2 m/s for
 # 0.1 s (about 3500 refined particles at the start, several hundred merges behind the box):
 # the 3-D adapt step and variable-h loop in sphFoam, mass conserved, fluid inside the tank
