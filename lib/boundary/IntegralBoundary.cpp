@@ -47,6 +47,11 @@ IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<
         elemRadius_[s] = r;
     }
     if constexpr (D == 3) {
+        edgeFrame_.resize(3 * e_.size());
+        anchorB_.assign(3 * e_.size(), 0);
+        for (std::size_t s = 0; s < e_.size(); ++s)
+            for (int k = 0; k < 3; ++k)
+                edgeFrame_[3 * s + k] = integral::edgeFrame(e_.vertices[s][k], e_.vertices[s][(k + 1) % 3], e_.normal[s]);
         // Shared edges: the same two vertices (exact coordinates: the element generators give
         // neighbours identical corners) in opposite order, on elements in the same plane
         // (normals and offsets equal to 1e-12: the contributions then agree to round-off).
@@ -62,6 +67,10 @@ IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<
                     if (dot(e_.normal[s], e_.normal[o]) > 1 - Real(1e-12) &&
                         std::fabs(dot(e_.normal[s], e_.centre[o] - e_.centre[s])) <= Real(1e-12) * scale) {
                         edgeId_[3 * s + k] = edgeId_[it->second] = std::uint32_t(nSharedEdges_++);
+                        // this element's b is the first one's a (its anchor): frame negated
+                        const integral::EdgeFrame& F = edgeFrame_[it->second];
+                        edgeFrame_[3 * s + k] = {-F.t, -F.m};
+                        anchorB_[3 * s + k] = 1;
                         open.erase(it);
                         continue;
                     }
@@ -97,12 +106,17 @@ IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<
 template <int D>
 void IntegralBoundary<D>::setKernel(const IntegralKernel<D>& K) {
     K_ = K;
-    if constexpr (D == 2) nCoef_ = integral::kernelCoefficientCount(K_);
+    if constexpr (D == 2) {
+        nCoef_ = integral::kernelCoefficientCount(K_);
+        nCoefM_ = integral::defectCoefficientCount(K_);
+    }
     else triCounts_ = integral::triangleCounts(K_);
     // Element grid: cells one (support + largest element radius) wide, so that every element
     // with a point inside the support of x has its centre in the 3^D cells around x.
     Real rMax = 0;
     for (Real r : elemRadius_) rMax = std::max(rMax, r);
+    reach2_.resize(e_.size());
+    for (std::size_t s = 0; s < e_.size(); ++s) reach2_[s] = (K_.R + elemRadius_[s]) * (K_.R + elemRadius_[s]);
     Vec<D> lo = lo_, hi = hi_;
     for (const auto& c : e_.centre)
         for (int k = 0; k < D; ++k) {
@@ -127,22 +141,56 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     const Real invB = 1 / prm.B, invGamma = 1 / prm.gamma;
 
     // 1. Wall pressure per element (Shepard + hydrostatic, clamped at 0: a wall cannot pull).
+    // Only fluid particles count: the fluid ones of each cell are listed first (in the sorted
+    // order, so each element's sum runs over the same j in the same order as a scan of the
+    // cells would), and the element's stencil rows read only those; the wall particles, most
+    // of a 3-D tank's particles, are not visited.
+    {
+        const std::int64_t nc = grid.cellCount();
+        const std::uint32_t* cs = grid.cellStart().data();
+        fluidStart_.resize(std::size_t(nc) + 1);
+        fluidIdx_.resize(n);
+        std::uint32_t m = 0;
+        for (std::int64_t c = 0; c < nc; ++c) {
+            fluidStart_[std::size_t(c)] = m;
+            for (std::uint32_t j = cs[c]; j < cs[c + 1]; ++j)
+                if (P.type[j] == fluidType) fluidIdx_[m++] = j;
+        }
+        fluidStart_[std::size_t(nc)] = m;
+    }
     pS_.assign(ne, 0);
     rhoS_.assign(ne, prm.rho0);
+    const std::uint32_t* fStart = fluidStart_.data();
+    const std::uint32_t* fIdx = fluidIdx_.data();
+    const int kc = grid.cellsPerRadius();
+    const int* nAxis = grid.cellsPerAxis();
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t s = 0; s < ne; ++s) {
         const Vec<D> xs = e_.centre[s];
         Real sw = 0, swp = 0;
-        grid.forEachNeighbourRange(xs, [&](std::uint32_t b, std::uint32_t en) {
-            for (std::uint32_t j = b; j < en; ++j) {
-                if (P.type[j] != fluidType) continue;
+        // the stencil rows of the cell of xs (as CellGrid::forEachNeighbourRange)
+        int lo[D], hi[D];
+        for (int a = 0; a < D; ++a) {
+            const int c = grid.coord(xs, a);
+            lo[a] = c - kc > 0 ? c - kc : 0;
+            hi[a] = c + kc < nAxis[a] ? c + kc : nAxis[a] - 1;
+        }
+        auto row = [&](std::int64_t r) {
+            for (std::uint32_t q = fStart[r + lo[0]], qe = fStart[r + hi[0] + 1]; q < qe; ++q) {
+                const std::uint32_t j = fIdx[q];
                 const Real r2 = norm2(xs - P.x[j]);
                 if (r2 >= R2) continue;
                 const Real w = K_.W(std::sqrt(r2)) * P.mass[j] / P.rho[j];
                 sw += w;
                 swp += w * (p[j] + P.rho[j] * dot(g, xs - P.x[j]));
             }
-        });
+        };
+        if constexpr (D == 2) {
+            for (int y = lo[1]; y <= hi[1]; ++y) row(std::int64_t(y) * nAxis[0]);
+        } else {
+            for (int z = lo[2]; z <= hi[2]; ++z)
+                for (int y = lo[1]; y <= hi[1]; ++y) row((std::int64_t(z) * nAxis[1] + y) * nAxis[0]);
+        }
         if (sw > 0) {
             const Real ps = std::max(Real(0), swp / sw);
             pS_[s] = ps;
@@ -216,7 +264,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         egrid_.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t en) {
             for (std::uint32_t k = b; k < en; ++k) {
                 const std::uint32_t s = eOrder_[k];
-                if (norm(xi - e_.centre[s]) - elemRadius_[s] >= K_.R) continue;
+                if (norm2(xi - e_.centre[s]) >= reach2_[s]) continue;   // no point of s within R
                 const Vec<D>* v = e_.vertices[s].data();
                 // int_s W dS (eq. I-8) and c_s (eq. I-4) in closed form: 2-D
                 // IntegralSegmentClosedForm.h, 3-D IntegralTriangleClosedForm.h (both at once).
@@ -247,14 +295,20 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                         wInt = F[1] - F[0];
                     }
                     ggs = nS * wInt;
-                    if (exact) defect += gammaDefectElement<D>(K_, xi, v, e_.normal[s]);
+                    if (exact) defect += gammaDefectSegmentClosed(K_, nCoefM_, xi, v[0], v[1], nS);
                 } else {
                     // Edge by edge; an edge shared with a coplanar element already done for
                     // this particle is that element's value negated.
+                    // The part beyond the support once per triangle, from the angle it subtends
+                    // (triangleAngle: no atan2 unless the foot is on an edge line).
                     const TriangleView f = triangleView(K_, triCounts_, xi, v[0], e_.normal[s], exact);
                     Real wInt = 0, sumC = 0;
-                    if (f.inReach)
+                    if (f.inReach) {
+                        integral::EdgeLine w[3];
                         for (int k = 0; k < 3; ++k) {
+                            const Vec3& a = v[k];
+                            const Vec3& b = v[(k + 1) % 3];
+                            w[k] = integral::edgeLine(xi, a, b, anchorB_[3 * s + k] ? b : a, edgeFrame_[3 * s + k]);
                             const std::uint32_t id = edgeId_[3 * s + k];
                             Real pw, pc;
                             if (id != noEdge && cTag[id] == tag) {
@@ -262,7 +316,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                                 pc = -cC[id];
                                 ++reused;
                             } else {
-                                edgeIntegralsClosed(K_, triCounts_, f, v[k], v[(k + 1) % 3], e_.normal[s], pw, pc);
+                                edgeIntegralsClosed(K_, triCounts_, f, w[k], pw, pc);
                                 if (id != noEdge) {
                                     cTag[id] = tag;
                                     cW[id] = pw;
@@ -272,6 +326,10 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                             wInt += pw;
                             sumC += pc;
                         }
+                        const Real theta = triangleAngle(w);
+                        wInt += f.pInf * theta;
+                        sumC += f.phiInf * theta;
+                    }
                     ggs = e_.normal[s] * wInt;
                     if (exact && f.inReach) defect += triangleDefect(K_, f, sumC);
                 }
@@ -324,6 +382,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     in_.gamma = gamma_.data();
     in_.surfaceAcc = acc_.data();
     in_.surfaceDiv = div_.data();
+    in_.fluidStart = fluidStart_.data();
+    in_.fluidIdx = fluidIdx_.data();
     return in_;
 }
 

@@ -19,7 +19,8 @@
 //      the trapezoidal rule over the displacement since the last evaluation:
 //          gamma_i += 0.5 (grad gamma_i^old + grad gamma_i^new) . (x_i^new - x_i^old)
 //      (anchorEvery = 1: exact every evaluation; sphFoam anchors every 10 evaluations in 2-D and
-//      every 20 in 3-D). In 3-D both per-triangle integrals are in closed form
+//      every 20 in 3-D; c_s of a segment in closed form, gammaDefectSegmentClosed). In 3-D both
+//      per-triangle integrals are in closed form
 //      (IntegralTriangleClosedForm.h), edge by edge, and an edge shared by two coplanar
 //      elements is evaluated once per particle (its value negated for the second element).
 // gamma and the transport state are kept by particle id: the cell sort reorders particles
@@ -45,6 +46,10 @@ struct IntegralInput {
     const Real* surfaceDiv = nullptr;   // T_i
     const Real* pOverRho2 = nullptr;    // p_j / rho_j^2 and V_j = m_j / rho_j of every particle,
     const Real* volume = nullptr;       // computed once per evaluation, not once per pair
+    // The fluid particles of each cell of the particle grid, in the current order: cell c's are
+    // fluidIdx[fluidStart[c] .. fluidStart[c + 1]) (the pair loop visits only these).
+    const std::uint32_t* fluidStart = nullptr;
+    const std::uint32_t* fluidIdx = nullptr;
 };
 
 template <int D>
@@ -89,8 +94,10 @@ private:
     Vec<D> lo_, hi_;
     IntegralKernel<D> K_{};
     int nCoef_ = integral::kMaxCoef;         // 2-D closed form: coefficients of W in use
+    int nCoefM_ = integral::kMaxCoef - 2;    // 2-D closed-form c_s: coefficients of M / q^2
     integral::TriangleCounts triCounts_{};   // 3-D closed form: coefficients of P and Q in use
     std::vector<Real> elemRadius_;           // largest corner distance from the centre
+    std::vector<Real> reach2_;               // (R + elemRadius_)^2: no point of the element within R beyond it
     CellGrid<D> egrid_;                      // over the element centres
     std::vector<std::uint32_t> eOrder_;      // element index of each sorted slot
     // 3-D: edges shared by two coplanar elements (the other element traverses them the other
@@ -99,6 +106,12 @@ private:
     // (IntegralTriangleClosedForm.h); per-thread caches keyed by a per-particle tag.
     static constexpr std::uint32_t noEdge = 0xffffffffu;
     std::vector<std::uint32_t> edgeId_;
+    // 3-D: the fixed frame of edge k of element s (edgeFrame_[3 s + k], IntegralTriangleClosedForm.h)
+    // and whether its anchor point is its end b (else a); the second element of a shared edge
+    // takes the first one's frame negated and its anchor, so both see the edge line bit for bit
+    // alike (the same orientation test and degeneracy).
+    std::vector<integral::EdgeFrame> edgeFrame_;
+    std::vector<std::uint8_t> anchorB_;
     std::size_t nSharedEdges_ = 0;
     struct EdgeCache {
         std::vector<std::uint64_t> tag;
@@ -111,6 +124,7 @@ private:
     std::int64_t evaluations_ = 0;
 
     std::vector<Real> pS_, rhoS_;            // per element
+    std::vector<std::uint32_t> fluidStart_, fluidIdx_;   // the fluid particles of each particle cell
     std::vector<Real> gamma_, div_;          // per particle (current order)
     std::vector<Real> pOverRho2_, volume_;
     std::vector<Vec<D>> gradGamma_, acc_;

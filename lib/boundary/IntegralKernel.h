@@ -60,6 +60,7 @@ struct IntegralKernel {
     Real qc[integral::kMaxPieces][integral::kMaxCoef] = {};
     Real qm0[integral::kMaxPieces] = {}, qm1[integral::kMaxPieces] = {},
          qOff[integral::kMaxPieces] = {};
+    Real PofR = 0, QofR = 0;   // P(R), Q(R) (3-D), set once by makeIntegralKernel
 
     SPH_HOST_DEVICE int piece(Real q) const {
         int k = 0;
@@ -137,6 +138,8 @@ IntegralKernel<D> makeIntegralKernel(Real h, Real norm, int nPieces, const Real*
         Mk = horner(k.m[i], kMaxCoef, q1);
         Pk = horner(k.p[i], kMaxCoef, q1);
     }
+    k.PofR = k.P(k.R);
+    k.QofR = D == 3 ? k.Q(k.R) : 0;
     return k;
 }
 

@@ -21,9 +21,11 @@
 //   c_s part:         [J_0] - [d J_-1] - |d| (qOff - Q(d)) [J_0] - d (-qm0 [J_-1] + sum_j qc_j [J_(j+1)])
 // between the clipped end points and the knots' break points (the solid-angle term [J_0] -
 // [d J_-1] is the asin form of IntegralGamma.h rewritten); outside the support (r_c = R) the
-// integrand is constant, as there. Checked against the quadrature versions in
+// integrand is constant, as there (taken once per triangle, from the angle it subtends about the
+// foot: triangleAngle below). Checked against the quadrature versions in
 // tests/boundary/IntegralTriangleClosedFormTest.cpp.
 
+#include "boundary/IntegralMath.h"
 #include "boundary/IntegralGamma.h"
 
 #include <cmath>
@@ -62,21 +64,26 @@ inline TriangleCounts triangleCounts(const IntegralKernel<3>& K) {
 // t-independent alpha, beta, gamma (alpha_n = d^n for even n, beta_n = d^n and
 // gamma_n = e g_(n-2) + d^2 gamma_(n-2), g_k = k a^2 g_(k-2)/(k+1), g_-1 = 1, for odd n), so the
 // transcendental differences are taken once per interval with the difference formulas
-//   atan(x2) - atan(x1) = atan2(x2 - x1, 1 + x1 x2)            (increasing: result in [0, pi))
+//   atan(x2) - atan(x1) = atan2(x2 - x1, 1 + x1 x2)            (increasing: result in [0, pi);
+//                                                              atan2Upper, IntegralMath.h)
 //   asinh(t2/a) - asinh(t1/a) = asinh((t2 q1 - t1 q2) / a^2)
 //                             = asinh((t2 - t1)(t2 + t1) / (t2 q1 + t1 q2))   (t1 t2 > 0)
 // (the form without cancellation for each sign), 3 calls per interval instead of 6.
-SPH_HOST_DEVICE inline void wedgeMomentDifferences(Real e, Real d, Real t1, Real t2, int nMax, Real* dJ,
-                                                   Real& ddJm1) {
+// NMax >= 0 fixes nMax at compile time (the recursion then unrolls: the kernels of lib/kernels
+// need nMax 5 or 7, see edgeIntegralsClosed); -1 takes nMaxRt.
+template <int NMax>
+SPH_HOST_DEVICE inline void wedgeMomentDifferencesN(Real e, Real d, Real t1, Real t2, int nMaxRt, Real* dJ,
+                                                    Real& ddJm1) {
+    const int nMax = NMax >= 0 ? NMax : nMaxRt;
     constexpr Real inv[kMaxCoef + 2] = {1, 1, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6, 1.0 / 7,
                                         1.0 / 8, 1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13};
     const Real d2 = d * d, a2 = d2 + e * e;
     const Real q1 = std::sqrt(a2 + t1 * t1), q2 = std::sqrt(a2 + t2 * t2);
-    const Real dJ0 = std::atan2(e * (t2 - t1), e * e + t1 * t2);
+    const Real dJ0 = atan2Upper(e * (t2 - t1), e * e + t1 * t2);
     Real dJm1 = 0;
     if (d > 0) {
         const Real u1 = d * t1 / (e * q1), u2 = d * t2 / (e * q2);
-        dJm1 = std::atan2(u2 - u1, 1 + u1 * u2);
+        dJm1 = atan2Upper(u2 - u1, 1 + u1 * u2);
     }
     ddJm1 = dJm1;
     dJ[0] = dJ0;
@@ -122,36 +129,59 @@ SPH_HOST_DEVICE inline void wedgeMomentDifferences(Real e, Real d, Real t1, Real
     }
 }
 
-// The frame of edge a -> b seen from the foot p: perpendicular distance e, tangential
-// coordinates sa < sb of the end points, orientation (+1 counter-clockwise about n); the same
-// quantities and degeneracy test as edgeWedge (IntegralGamma.h), without its angles.
-struct EdgeLine {
-    Real e, sa, sb, sign;
-    bool degenerate;
+SPH_HOST_DEVICE inline void wedgeMomentDifferences(Real e, Real d, Real t1, Real t2, int nMax, Real* dJ,
+                                                   Real& ddJm1) {
+    wedgeMomentDifferencesN<-1>(e, d, t1, t2, nMax, dJ, ddJm1);
+}
+
+// The fixed frame of edge a -> b of a triangle with unit normal n: unit tangent t = (b - a) / |b - a|
+// and in-plane normal m = t x n (out of the triangle when it is counter-clockwise about n). The
+// elements do not move: the solver's boundary pass computes the frames once.
+struct EdgeFrame {
+    Vec3 t, m;
 };
 
-SPH_HOST_DEVICE inline EdgeLine edgeLine(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& n) {
-    const Vec3 ap = a - p, bp = b - p;
+SPH_HOST_DEVICE inline EdgeFrame edgeFrame(const Vec3& a, const Vec3& b, const Vec3& n) {
     Vec3 t = b - a;
-    const Real L = norm(t);
-    t *= Real(1) / L;
-    const Real e = norm(cross(norm2(ap) < norm2(bp) ? ap : bp, t));
-    const Real orient = dot(n, cross(ap, bp));
-    EdgeLine w{e, dot(ap, t), dot(bp, t), orient >= 0 ? Real(1) : Real(-1), false};
-    if (!(e > Real(1e-14) * (L + norm(ap)))) w.degenerate = true;
-    return w;
+    t *= Real(1) / norm(t);
+    return {t, cross(t, n)};
+}
+
+// Edge a -> b seen from x, with its frame F and an anchor point o on its line: the signed
+// distance s = (o - x).m from the foot p of x to the edge line, e = |s|, the orientation
+// sign(s) of the sub-triangle (p, a, b) (n.((a - p) x (b - p)) = |b - a| (a - p).m, and
+// (a - p).m = (o - x).m: m is parallel to the plane and o - a to t), and the coordinates
+// sa = (a - x).t < sb = (b - x).t of the end points from the foot. The same quantities as
+// edgeWedge (IntegralGamma.h) from dot products with the fixed frame, without its angles, square
+// roots and divisions; degenerate (the foot on the edge line to 1e-14 relative, a sub-triangle
+// of no area) as there, with a scale symmetric in a and b. A coplanar neighbour that traverses
+// the edge as b -> a with the frame (-t, -m) and the same anchor gets s, sa, sb exactly negated
+// (sa, sb swapped): its sign is the opposite and its degeneracy the same, bit for bit.
+// A degenerate edge gets e = 0 (no flag: a bool member made the compiler assemble the struct
+// through a byte store and a wider load, a store-forwarding stall that took 16 % of a 3-D run).
+struct EdgeLine {
+    Real e, sa, sb, sign;
+    SPH_HOST_DEVICE bool degenerate() const { return !(e > 0); }
+};
+
+SPH_HOST_DEVICE inline EdgeLine edgeLine(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& o,
+                                         const EdgeFrame& F) {
+    const Real s = dot(o - x, F.m);
+    const Real sa = dot(a - x, F.t), sb = dot(b - x, F.t);
+    const Real e = std::fabs(s);
+    const bool degenerate = !(e > Real(1e-14) * ((sb - sa) + (std::fabs(sa) + std::fabs(sb))));
+    return EdgeLine{degenerate ? Real(0) : e, sa, sb, s >= 0 ? Real(1) : Real(-1)};
 }
 
 } // namespace integral
 
-// What the edges of one triangle share, seen from x: the height d of x over the plane, the
-// foot p and the kernel values at |d| (TriangleView), and the contribution of one edge a -> b
-// (signed: the triangle's integral is the sum over its three edges). A coplanar neighbour
-// traverses a shared edge the other way and gets minus this value, to round-off: the solver's
-// boundary pass reuses it (boundary/IntegralBoundary.cpp).
+// What the edges of one triangle share, seen from x: the height d of x over the plane and the
+// kernel values at |d| (TriangleView), and the contribution of one edge a -> b (signed: the
+// triangle's integral is the sum over its three edges plus the part beyond the support,
+// triangleAngle below). A coplanar neighbour traverses a shared edge the other way and gets minus
+// this value, to round-off: the solver's boundary pass reuses it (boundary/IntegralBoundary.cpp).
 struct TriangleView {
-    Real d, ad, dq, rhoR2, Pd, pInf, Qd, phiInf;
-    Vec3 p;
+    Real d, ad, dq, rhoR2, Pd, PR, pInf, Qd, phiInf;
     int nMax;
     bool wantDefect, inReach;
 };
@@ -163,13 +193,13 @@ SPH_HOST_DEVICE inline TriangleView triangleView(const IntegralKernel<3>& K, int
     f.ad = std::fabs(f.d);
     f.inReach = f.ad < K.R;
     if (!f.inReach) return f;
-    f.p = x - n * f.d;
     f.rhoR2 = K.R * K.R - f.d * f.d;
     f.Pd = K.P(f.ad);
-    f.pInf = K.P(K.R) - f.Pd;
+    f.PR = K.PofR;
+    f.pInf = f.PR - f.Pd;
     f.wantDefect = wantDefect;
     f.Qd = wantDefect ? K.Q(f.ad) : 0;
-    f.phiInf = wantDefect ? 1 - f.ad / K.R - f.ad * (K.Q(K.R) - f.Qd) : 0;
+    f.phiInf = wantDefect ? 1 - f.ad / K.R - f.ad * (K.QofR - f.Qd) : 0;
     f.dq = f.ad * K.invH;
     f.nMax = wantDefect ? (cnt.nQ > cnt.nP - 1 ? cnt.nQ : cnt.nP - 1) : cnt.nP - 1;
     return f;
@@ -180,66 +210,96 @@ SPH_HOST_DEVICE inline Real triangleDefect(const IntegralKernel<3>& K, const Tri
     return integral::onFluidSide(f.d, K.R) * sumPc / (4 * std::numbers::pi);
 }
 
-// Edge a -> b of a triangle with unit normal n seen through f (f.inReach): its signed part of
-// int_s W dS (pw) and, when f.wantDefect, of 4 pi c_s / sign(d) (pc).
-SPH_HOST_DEVICE inline void edgeIntegralsClosed(const IntegralKernel<3>& K, integral::TriangleCounts cnt,
-                                                const TriangleView& f, const Vec3& a, const Vec3& b, const Vec3& n,
-                                                Real& pw, Real& pc) {
+// Edge a -> b of a triangle seen through f (f.inReach) and w = edgeLine(x, a, b, ...): its signed
+// part of int_s W dS (pw) and, when f.wantDefect, of 4 pi c_s / sign(d) (pc), from the part of its
+// wedge where the edge is within the support only. Beyond the support (r_c = R) the wedge
+// integrands are the constants pInf = P(R) - P(|d|) and phiInf, so an edge's share there is that
+// constant times the angle of its outer parts, outer = total - inner; summed over the triangle's
+// edges the total angles give the angle Theta the triangle subtends about the foot
+// (triangleAngle), so the edge keeps -constant x (inner angle) and the triangle adds
+// constant x Theta once:
+//   pw = sign (sum_pieces [sum_j p_j dJ_j - P(|d|) dJ_0] - pInf [J_0]) = sign sum_pieces [sum_j p_j dJ_j - P(R) dJ_0]
+// An edge outside the support then costs no transcendental function at all (it did one atan2
+// per outer part before: docs/performance.md, "Fifth session: INTEGRAL cost").
+// NP, NQ >= 0 fix cnt at compile time (edgeIntegralsClosed below dispatches); -1: cnt.
+template <int NP, int NQ>
+SPH_HOST_DEVICE inline void edgeIntegralsClosedN(const IntegralKernel<3>& K, integral::TriangleCounts cnt,
+                                                 const TriangleView& f, const integral::EdgeLine& w, Real& pw,
+                                                 Real& pc) {
     using namespace integral;
+    const int nP = NP >= 0 ? NP : cnt.nP, nQ = NQ >= 0 ? NQ : cnt.nQ;
+    // the recursion's length, f.nMax: nP - 1, or max(nQ, nP - 1) with the defect
+    constexpr int NMax = NP >= 0 && NQ >= 0 && NQ <= NP - 1 ? NP - 1 : -1;
     pw = 0;
     pc = 0;
-    const EdgeLine w = edgeLine(f.p, a, b, n);
-    if (w.degenerate) return;
+    if (w.degenerate()) return;
     const Real e2 = w.e * w.e;
-    // Angle of [t1, t2] seen from the foot: atan(t2/e) - atan(t1/e), t1 < t2.
-    auto angle = [&](Real t1, Real t2) { return std::atan2(w.e * (t2 - t1), e2 + t1 * t2); };
-    Real lo = w.sa, hi = w.sa;   // the part of the edge within the support (empty: lo = hi)
-    if (e2 < f.rhoR2) {
-        const Real tR = std::sqrt(f.rhoR2 - e2);
-        lo = w.sa > -tR ? w.sa : -tR;
-        hi = w.sb < tR ? w.sb : tR;
-        if (!(hi > lo)) lo = hi = w.sa;
+    if (!(e2 < f.rhoR2)) return;   // the edge's line misses the support
+    const Real tR = std::sqrt(f.rhoR2 - e2);
+    const Real lo = w.sa > -tR ? w.sa : -tR;   // the part of the edge within the support
+    const Real hi = w.sb < tR ? w.sb : tR;
+    if (!(hi > lo)) return;
+    // Break points where r crosses a knot: t_k = sqrt(r_k^2 - a^2).
+    Real brk[2 * kMaxPieces];
+    int nb = 0;
+    const Real a2q = (f.d * f.d + e2) * K.invH * K.invH;
+    for (int k = 1; k < K.nPieces; ++k) {
+        const Real s2 = K.knot[k] * K.knot[k] - a2q;
+        if (s2 <= 0) continue;
+        const Real tk = std::sqrt(s2) * K.h;
+        addBreak(brk, nb, -tk, lo, hi);
+        addBreak(brk, nb, tk, lo, hi);
     }
-    Real outside;   // angle of the edge beyond the support (r_c = R there)
-    if (!(hi > lo)) {
-        outside = angle(w.sa, w.sb);
-    } else {
-        outside = (lo > w.sa ? angle(w.sa, lo) : 0) + (w.sb > hi ? angle(hi, w.sb) : 0);
-        // Break points where r crosses a knot: t_k = sqrt(r_k^2 - a^2).
-        Real brk[2 * kMaxPieces];
-        int nb = 0;
-        const Real a2q = (f.d * f.d + e2) * K.invH * K.invH;
-        for (int k = 1; k < K.nPieces; ++k) {
-            const Real s2 = K.knot[k] * K.knot[k] - a2q;
-            if (s2 <= 0) continue;
-            const Real tk = std::sqrt(s2) * K.h;
-            addBreak(brk, nb, -tk, lo, hi);
-            addBreak(brk, nb, tk, lo, hi);
-        }
-        const Real eq = w.e * K.invH;
-        Real inner = 0, innerC = 0, tStart = lo;
-        for (int s = 0; s <= nb; ++s) {   // kernel pieces between lo, the breaks and hi
-            const Real tEnd = s < nb ? brk[s] : hi;
-            Real dJ[kMaxCoef + 2], ddJm1;
-            wedgeMomentDifferences(eq, f.dq, tStart * K.invH, tEnd * K.invH, f.nMax, dJ, ddJm1);
+    const Real eq = w.e * K.invH;
+    Real inner = 0, innerC = 0, tStart = lo;
+    for (int s = 0; s <= nb; ++s) {   // kernel pieces between lo, the breaks and hi
+        const Real tEnd = s < nb ? brk[s] : hi;
+        Real dJ[kMaxCoef + 2], ddJm1;
+        wedgeMomentDifferencesN<NMax>(eq, f.dq, tStart * K.invH, tEnd * K.invH, f.nMax, dJ, ddJm1);
+        int k = 0;   // the kernel's piece on the interval (one-piece kernels: no square root)
+        if (K.nPieces > 1) {
             const Real tm = Real(0.5) * (tStart + tEnd) * K.invH;
-            const int k = K.piece(std::sqrt(a2q + tm * tm));
-            Real sp = 0;
-            for (int j = 0; j < cnt.nP; ++j) sp += K.p[k][j] * dJ[j];
-            inner += sp - f.Pd * dJ[0];
-            if (f.wantDefect) {
-                Real sq = 0;
-                for (int j = 0; j < cnt.nQ; ++j) sq += K.qc[k][j] * dJ[j + 1];
-                // solid angle (dJ_0 - d dJ_-1) minus |d| int (Q - Q(d)) dphi
-                innerC += dJ[0] - ddJm1 - (f.ad * (K.qOff[k] - f.Qd) * dJ[0] + f.dq * sq - K.qm0[k] * ddJm1);
-            }
-            tStart = tEnd;
+            k = K.piece(std::sqrt(a2q + tm * tm));
         }
-        pw = inner;
-        pc = innerC;
+        Real sp = 0;
+        for (int j = 0; j < nP; ++j) sp += K.p[k][j] * dJ[j];
+        inner += sp - f.PR * dJ[0];
+        if (f.wantDefect) {
+            Real sq = 0;
+            for (int j = 0; j < nQ; ++j) sq += K.qc[k][j] * dJ[j + 1];
+            // solid angle (dJ_0 - d dJ_-1) minus |d| int (Q - Q(d)) dphi, minus phiInf dJ_0
+            innerC += dJ[0] - ddJm1 - (f.ad * (K.qOff[k] - f.Qd) * dJ[0] + f.dq * sq - K.qm0[k] * ddJm1) -
+                      f.phiInf * dJ[0];
+        }
+        tStart = tEnd;
     }
-    pw = w.sign * (pw + f.pInf * outside);
-    pc = f.wantDefect ? w.sign * (pc + f.phiInf * outside) : 0;
+    pw = w.sign * inner;
+    pc = f.wantDefect ? w.sign * innerC : 0;
+}
+
+// The counts of the kernels of lib/kernels (P of degree 7, Q to q^7: Wendland C2 and the quintic
+// spline; degree 5 and q^5: the cubic spline) with the recursion unrolled; others at run time.
+SPH_HOST_DEVICE inline void edgeIntegralsClosed(const IntegralKernel<3>& K, integral::TriangleCounts cnt,
+                                                const TriangleView& f, const integral::EdgeLine& w, Real& pw,
+                                                Real& pc) {
+    if (cnt.nP == 8 && cnt.nQ == 7) edgeIntegralsClosedN<8, 7>(K, cnt, f, w, pw, pc);
+    else if (cnt.nP == 6 && cnt.nQ == 5) edgeIntegralsClosedN<6, 5>(K, cnt, f, w, pw, pc);
+    else edgeIntegralsClosedN<-1, -1>(K, cnt, f, w, pw, pc);
+}
+
+// The angle Theta a triangle subtends about the foot of x, the sum over its edges of sign times
+// the edge's angle (degenerate edges: 0), from its three edge lines: when no edge is degenerate
+// the foot is strictly inside (all three orientations equal: Theta = 2 pi sign) or strictly
+// outside (Theta = 0), exactly, without an atan2; with the foot on an edge line (pi on an edge,
+// the corner's angle at a vertex, 0 on an extension) the non-degenerate edges' angles are summed.
+SPH_HOST_DEVICE inline Real triangleAngle(const integral::EdgeLine* w) {
+    if (!w[0].degenerate() && !w[1].degenerate() && !w[2].degenerate())
+        return w[0].sign == w[1].sign && w[1].sign == w[2].sign ? w[0].sign * (2 * std::numbers::pi) : Real(0);
+    Real theta = 0;
+    for (int k = 0; k < 3; ++k)
+        if (!w[k].degenerate())
+            theta += w[k].sign * integral::atan2Upper(w[k].e * (w[k].sb - w[k].sa), w[k].e * w[k].e + w[k].sa * w[k].sb);
+    return theta;
 }
 
 // int_s W dS (eq. I-8) and, when wantDefect, c_s (eq. I-4) of the triangle a, b, c with unit
@@ -252,14 +312,20 @@ SPH_HOST_DEVICE inline void triangleIntegralsClosed(const IntegralKernel<3>& K, 
     const TriangleView f = triangleView(K, cnt, x, a, n, wantDefect);
     if (!f.inReach) return;
     const Vec3 v[3] = {a, b, c};
+    integral::EdgeLine w[3];
     Real sumC = 0;
     for (int i = 0; i < 3; ++i) {
+        const Vec3& p = v[i];
+        const Vec3& q = v[(i + 1) % 3];
+        w[i] = integral::edgeLine(x, p, q, p, integral::edgeFrame(p, q, n));
         Real pw, pc;
-        edgeIntegralsClosed(K, cnt, f, v[i], v[(i + 1) % 3], n, pw, pc);
+        edgeIntegralsClosed(K, cnt, f, w[i], pw, pc);
         wInt += pw;
         sumC += pc;
     }
-    if (wantDefect) defect = triangleDefect(K, f, sumC);
+    const Real theta = triangleAngle(w);
+    wInt += f.pInf * theta;
+    if (wantDefect) defect = triangleDefect(K, f, sumC + f.phiInf * theta);
 }
 
 SPH_HOST_DEVICE inline Real wIntegralTriangleClosed(const IntegralKernel<3>& K, integral::TriangleCounts cnt,

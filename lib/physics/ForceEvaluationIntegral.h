@@ -72,6 +72,48 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
 
     Real maxMu = 0, maxAcc2 = 0, maxC = 0;
 
+    // Only fluid particles take part: the boundary pass lists each cell's fluid particles
+    // (IntegralInput::fluidStart, fluidIdx), so a cell without fluid is skipped whole and the
+    // candidates are read from those lists (the same pairs, in the same order, as a scan of
+    // every particle of the cells that skips the walls: the sums are bit for bit the same).
+    const std::uint32_t* fStart = wall.fluidStart;
+    const std::uint32_t* fIdx = wall.fluidIdx;
+    const int kc = grid.cellsPerRadius();
+    const int* nAxis = grid.cellsPerAxis();
+    // CellGrid::forwardRanges over the fluid lists: the forward half of cell c's stencil, as
+    // ranges of fluidIdx (range 0: c's own stencil row from c's first fluid particle).
+    auto fluidForwardRanges = [&](std::int64_t c, std::uint32_t* begin, std::uint32_t* end) {
+        int cc[D];
+        std::int64_t rest = c;
+        for (int a = 0; a < D; ++a) {
+            cc[a] = static_cast<int>(rest % nAxis[a]);
+            rest /= nAxis[a];
+        }
+        const int x0 = cc[0] - kc > 0 ? cc[0] - kc : 0, x1 = cc[0] + kc < nAxis[0] ? cc[0] + kc : nAxis[0] - 1;
+        const int y0 = cc[1] - kc > 0 ? cc[1] - kc : 0, y1 = cc[1] + kc < nAxis[1] ? cc[1] + kc : nAxis[1] - 1;
+        const std::int64_t layer = c - (c % (std::int64_t(nAxis[0]) * nAxis[1]));
+        int m = 0;
+        begin[m] = fStart[c];
+        end[m++] = fStart[c - cc[0] + x1 + 1];
+        for (int y = cc[1] + 1; y <= y1; ++y) {
+            const std::int64_t row = layer + std::int64_t(y) * nAxis[0];
+            begin[m] = fStart[row + x0];
+            end[m++] = fStart[row + x1 + 1];
+        }
+        if constexpr (D == 3) {
+            const int z1 = cc[2] + kc < nAxis[2] ? cc[2] + kc : nAxis[2] - 1;
+            for (int z = cc[2] + 1; z <= z1; ++z)
+                for (int y = y0; y <= y1; ++y) {
+                    const std::int64_t row = (std::int64_t(z) * nAxis[1] + y) * nAxis[0];
+                    begin[m] = fStart[row + x0];
+                    end[m++] = fStart[row + x1 + 1];
+                }
+        } else {
+            (void)y0;
+        }
+        return m;
+    };
+
     // The pairs of strip s: every fluid particle of its cells with its forward fluid neighbours.
     auto pairsOfStrip = [&](int s) {
         std::uint32_t rb[kMaxRanges], re[kMaxRanges];
@@ -80,11 +122,11 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
         Real muS = 0;
         const std::int64_t c1 = firstCell(s + 1);
         for (std::int64_t c = firstCell(s); c < c1; ++c) {
-            const std::uint32_t b = cellStart[c], e = cellStart[c + 1];
-            if (b == e) continue;
-            const int nr = grid.forwardRanges(c, rb, re);
-            for (std::uint32_t i = b; i < e; ++i) {
-                if (type[i] != fluid) continue;   // inert wall particle
+            const std::uint32_t qb = fStart[c], qe = fStart[c + 1];
+            if (qb == qe) continue;   // no fluid in the cell
+            const int nr = fluidForwardRanges(c, rb, re);
+            for (std::uint32_t qi = qb; qi < qe; ++qi) {
+                const std::uint32_t i = fIdx[qi];
                 const Vec<D> xi = x[i];
                 const Vec<D> vi = v[i];
                 const Real rhoi = rho[i];
@@ -122,12 +164,13 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
                 };
                 const Real s2 = support2, self2 = selfR2;   // in registers, not reloaded per candidate
                 for (int r = 0; r < nr; ++r) {
-                    const std::uint32_t jb = r == 0 ? i + 1 : rb[r], je = re[r];
-                    for (std::uint32_t j = jb; j < je; ++j) {
+                    const std::uint32_t qjb = r == 0 ? qi + 1 : rb[r], qje = re[r];
+                    for (std::uint32_t qj = qjb; qj < qje; ++qj) {
+                        const std::uint32_t j = fIdx[qj];
                         const Real r2 = norm2(xi - x[j]);
                         batch[nb] = j;
                         batchR2[nb] = r2;
-                        nb += (r2 < s2) & (r2 > self2) & (type[j] == fluid);
+                        nb += (r2 < s2) & (r2 > self2);
                         if (nb == kBatch) interact();
                     }
                 }

@@ -95,3 +95,69 @@ TEST(IntegralTriangleClosedForm, WholeSupportOnThePlane) {
     EXPECT_NEAR(cs, 0.5, 1e-13);
     EXPECT_NEAR(w * h, 2 * std::numbers::pi * (K.P(K.R) - K.P(0)) * h, 1e-13);
 }
+
+// Feet of x exactly on an edge line (the degenerate edges of edgeLine: the subtended angle is
+// then summed from the other edges, triangleAngle), at the vertices, on the edges and on their
+// extensions: the closed form equals the quadrature, whose angles come from atan2 of every edge
+// (edgeWedge), to 1e-11 as in MatchesQuadrature. Feet 1e-13 h off an edge or a corner, on both
+// sides (no edge degenerate: the angle is 2 pi or 0 from the orientations alone), against the
+// closed form with the foot on the edge or corner: int_s W dS moves by |grad| 1e-13 h, below
+// 1e-11, and c_s by at most 1e-13 h / (pi |z|) (the solid angle of a half-plane seen from height
+// z changes at 2/z per unit of the foot's distance to its edge: 1/(2 pi z) in c_s, twice that at
+// a corner). (The quadrature is not the reference there: at such feet its wedge of angle near pi
+// and width 1e-13 h, 1e-4 h under x, is off by 1.6e-10, before this change as after.)
+// On the plane, two triangles that split a square larger than the support give half the
+// kernel's mass at its centre, where the diagonal is a degenerate edge of both.
+TEST(IntegralTriangleClosedForm, FootOnEdgeLines) {
+    const Real h = 0.026;
+    const IntegralKernel<3> ks[2] = {integralKernel(WendlandC2<3>(h)), integralKernel(QuinticSpline<3>(h))};
+    const Vec3 a{0, 0, 0}, b{0.4 * h, 0, 0}, c{0, 0.4 * h, 0}, n{0, 0, 1};
+    const Real L = 0.4 * h, off = 1e-13 * h;
+    const Real onLine[][2] = {{0, 0}, {L, 0}, {0, L}, {0.5 * L, 0}, {0, 0.5 * L}, {0.5 * L, 0.5 * L},   // corners, edges
+                              {-0.5 * L, 0}, {1.5 * L, 0}, {0, -0.7 * L}, {-0.5 * L, 1.5 * L}};          // extensions
+    // just off a point of onLine: {x, y, index of that point}
+    const Real nearLine[][3] = {{0.5 * L, off, 3}, {0.5 * L, -off, 3}, {off, off, 0}, {-off, -off, 0},
+                                {0.5 * L + off, 0.5 * L + off, 5}, {0.5 * L - off, 0.5 * L - off, 5}, {1.5 * L, off, 7}};
+    const Real heights[] = {0, 1e-4 * h, 0.3 * h, 1.2 * h, -0.5 * h};
+    Real worstW = 0, worstC = 0, worstNearW = 0, worstNearC = 0;
+    int cases = 0;
+    for (const auto& K : ks) {
+        const auto cnt = integral::triangleCounts(K);
+        for (Real z : heights) {
+            for (const auto& f : onLine) {
+                const Vec3 x{f[0], f[1], z};
+                Real wc, cc;
+                triangleIntegralsClosed(K, cnt, x, a, b, c, n, true, wc, cc);
+                worstW = std::max(worstW, std::fabs(wc - wIntegralTriangle(K, x, a, b, c, n)) * h);
+                worstC = std::max(worstC, std::fabs(cc - gammaDefectTriangle(K, x, a, b, c, n)));
+                ++cases;
+            }
+            for (const auto& f : nearLine) {
+                if (z == 0) continue;   // on the plane c_s jumps across an edge
+                const auto& g = onLine[int(f[2])];
+                Real wc, cc, w0, c0;
+                triangleIntegralsClosed(K, cnt, Vec3{f[0], f[1], z}, a, b, c, n, true, wc, cc);
+                triangleIntegralsClosed(K, cnt, Vec3{g[0], g[1], z}, a, b, c, n, true, w0, c0);
+                worstNearW = std::max(worstNearW, std::fabs(wc - w0) * h);
+                worstNearC = std::max(worstNearC, std::fabs(cc - c0) / (off / (std::numbers::pi * std::fabs(z)) + 1e-13));
+                ++cases;
+            }
+        }
+        // the square [0, 2R]^2 as two triangles, x on the plane at its centre: c_s sums to 1/2
+        // (half the kernel's mass), int_s W dS to 2 pi (P(R) - P(0))
+        const Real S = 2 * K.R;
+        const Vec3 p0{0, 0, 0}, p1{S, 0, 0}, p2{S, S, 0}, p3{0, S, 0};
+        Real w1, c1, w2, c2;
+        const Vec3 mid{0.5 * S, 0.5 * S, 0};
+        triangleIntegralsClosed(K, cnt, mid, p0, p1, p2, n, true, w1, c1);
+        triangleIntegralsClosed(K, cnt, mid, p0, p2, p3, n, true, w2, c2);
+        EXPECT_NEAR(c1 + c2, 0.5, 1e-13);
+        EXPECT_NEAR((w1 + w2) * h, 2 * std::numbers::pi * (K.P(K.R) - K.P(0)) * h, 1e-13);
+    }
+    std::printf("feet on edge lines: worst |dW| h = %.3g, |dc_s| = %.3g; 1e-13 h off: |dW| h %.3g, |dc_s| / bound %.3g (%d cases)\n",
+                double(worstW), double(worstC), double(worstNearW), double(worstNearC), cases);
+    EXPECT_LT(worstW, 1e-11);
+    EXPECT_LT(worstC, 1e-11);
+    EXPECT_LT(worstNearW, 1e-11);
+    EXPECT_LT(worstNearC, 1);
+}
