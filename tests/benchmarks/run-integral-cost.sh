@@ -11,7 +11,7 @@
 #
 #   tests/benchmarks/run-integral-cost.sh [BIN] [REPEATS]      BIN defaults to build/bin
 #   (DP2, END2, DP3, END3 in the environment change the cases: defaults 0.05 0.3 0.05 0.05;
-#   MODES="dbc lust" leaves INTEGRAL out, its column then reads 0)
+#   MODES="dbc lust" or "dbc integral" leaves one out, its column then reads 0)
 set -euo pipefail
 here=$(cd "${0%/*}" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -72,8 +72,8 @@ for spec in "damBreak2D damBreak/damBreak2D $dp2 $end2" "damBreak3D damBreak/dam
             steps[$b]=$s
         done
     done
-    awk -v n="$name" -v dp="$dp" -v p="$particles" -v d="${best[dbc]}" -v l="${best[lust]}" -v i="${best[integral]:-0}" \
-        -v sd="${steps[dbc]}" -v sl="${steps[lust]}" -v si="${steps[integral]:-0}" \
+    awk -v n="$name" -v dp="$dp" -v p="$particles" -v d="${best[dbc]}" -v l="${best[lust]:-0}" -v i="${best[integral]:-0}" \
+        -v sd="${steps[dbc]}" -v sl="${steps[lust]:-0}" -v si="${steps[integral]:-0}" \
         'BEGIN { printf "%-12s %5s %9d %14.3f (%5d) %14.3f (%5d) %14.3f (%5d) %7.2fx %7.2fx\n", n, dp, p, d, sd, l, sl, i, si, l / d, i / d }'
     unset best steps
 done
