@@ -113,8 +113,12 @@ TEST(SurfaceRegion, ClosedCubeFromStlMatchesTheAnalyticBox) {
             EXPECT_EQ(R.targetLevel(x, 0, 0), 0) << x[0] << " " << x[1] << " " << x[2];
             ++outside;
         }
-        if (sd < grow + kMargin - tol) EXPECT_EQ(R.targetLevel(x, 0, kMargin), 2);
-        if (sd > grow + kMargin + tol) EXPECT_EQ(R.targetLevel(x, 0, kMargin), 0);
+        if (sd < grow + kMargin - tol) {
+            EXPECT_EQ(R.targetLevel(x, 0, kMargin), 2);
+        }
+        if (sd > grow + kMargin + tol) {
+            EXPECT_EQ(R.targetLevel(x, 0, kMargin), 0);
+        }
     }
     EXPECT_GT(inside, 1000);
     EXPECT_GT(outside, 1000);
@@ -427,7 +431,9 @@ TEST(SurfaceRegion, TransformedUnitCubeMatchesTheAnalyticallyTransformedCube) {
             const Vec<3> x = place(Vec<3>{{u(rng), u(rng), u(rng)}}, t);
             const double sd = exactDistance(x, t);
             // (the grid answers out to reach = kMargin from the surface, +infinity beyond)
-            if (t == 0 && sd <= kMargin) EXPECT_LE(std::abs(s->regions[0].mask->signedDistance<3>(x) - sd), tol);
+            if (t == 0 && sd <= kMargin) {
+                EXPECT_LE(std::abs(s->regions[0].mask->signedDistance<3>(x) - sd), tol);
+            }
             if (sd < -tol) {
                 EXPECT_EQ(R.targetLevel(x, t, 0), 1);
                 ++inside;
