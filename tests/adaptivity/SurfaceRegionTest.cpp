@@ -441,8 +441,12 @@ TEST(SurfaceRegion, TransformedUnitCubeMatchesTheAnalyticallyTransformedCube) {
                 EXPECT_EQ(R.targetLevel(x, t, 0), 0);
                 ++outside;
             }
-            if (sd < kMargin - tol) EXPECT_EQ(R.targetLevel(x, t, kMargin), 1);
-            if (sd > kMargin + tol) EXPECT_EQ(R.targetLevel(x, t, kMargin), 0);
+            if (sd < kMargin - tol) {
+                EXPECT_EQ(R.targetLevel(x, t, kMargin), 1);
+            }
+            if (sd > kMargin + tol) {
+                EXPECT_EQ(R.targetLevel(x, t, kMargin), 0);
+            }
         }
     }
     EXPECT_GT(inside, 5000);   // about half of the samples: the sampled box is 1.4^3 of the cube's 1
