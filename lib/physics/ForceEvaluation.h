@@ -57,6 +57,16 @@ struct ForceInput {
 // Neighbours are processed in batches of this many (any number of neighbours works).
 inline constexpr int kBatch = 128;
 
+// Clears the sums of strip s's particles (the zero phase of runCellStrips, CellStrips.h).
+template <int D>
+inline void clearStripSums(const CellStrips<D>& strips, int s, Vec<D>* acc, Real* drho) {
+    const std::uint32_t b = strips.firstParticle(s), e = strips.firstParticle(s + 1);
+    for (std::uint32_t i = b; i < e; ++i) {
+        acc[i] = Vec<D>::zero();
+        drho[i] = 0;
+    }
+}
+
 // Each pair is evaluated once (Newton's third law): particle i takes its neighbours j > i
 // (sorted order) from the forward half of its cell's stencil (CellGrid::forwardRanges) and
 // adds the pair's terms to both i and j; every term is antisymmetric (pressure, viscosity,
@@ -234,13 +244,7 @@ void evaluateForces(const ForceInput<D>& in, const Kernel& kernel, const Viscosi
             acc[i] = a;
         }
     };
-    auto zeroStrip = [&](int s) {
-        const std::uint32_t b = stripSet.firstParticle(s), e = stripSet.firstParticle(s + 1);
-        for (std::uint32_t i = b; i < e; ++i) {
-            acc[i] = Vec<D>::zero();
-            drho[i] = 0;
-        }
-    };
+    auto zeroStrip = [&](int s) { clearStripSums(stripSet, s, acc, drho); };
 
 #pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
     {

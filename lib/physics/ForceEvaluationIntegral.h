@@ -64,9 +64,7 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     constexpr int kMaxRanges = 64;
     if (grid.maxForwardRanges() > kMaxRanges)
         throw std::logic_error("evaluateForcesIntegral: too many cells per search radius");
-    const std::uint32_t* cellStart = grid.cellStart().data();
     const CellStrips<D> stripSet(grid);
-    const int strips = stripSet.count();
     auto firstCell = [&](int s) { return stripSet.firstCell(s); };
     const Real selfR2 = Real(1e-18) * support2;   // exactly coincident particles carry no gradient
 
@@ -185,7 +183,7 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
 
     // A particle's sums are complete once its strip and the one before have run.
     auto finishStrip = [&](int s, Real& acc2, Real& cmax) {
-        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
+        const std::uint32_t b = stripSet.firstParticle(s), e = stripSet.firstParticle(s + 1);
         for (std::uint32_t i = b; i < e; ++i) {
             cmax = std::max(cmax, cs[i]);
             if (type[i] != fluid) {   // inert wall particle
@@ -200,20 +198,13 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
             drho[i] = (drho[i] - rho[i] * sDiv[i]) * invGamma;
         }
     };
-    auto zeroStrip = [&](int s) {
-        const std::uint32_t b = cellStart[firstCell(s)], e = cellStart[firstCell(s + 1)];
-        for (std::uint32_t i = b; i < e; ++i) {
-            acc[i] = Vec<D>::zero();
-            drho[i] = 0;
-        }
-    };
+    auto zeroStrip = [&](int s) { clearStripSums(stripSet, s, acc, drho); };
 
 #pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
     {
         runCellStrips(
-            strips, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
-            [&](int s) { finishStrip(s, maxAcc2, maxC); },
-            [&](int s) { return cellStart[firstCell(s + 1)] - cellStart[firstCell(s)]; });
+            stripSet, zeroStrip, [&](int s) { maxMu = std::max(maxMu, pairsOfStrip(s)); },
+            [&](int s) { finishStrip(s, maxAcc2, maxC); });
     }
     out.maxMu = maxMu;
     out.maxAcc = std::sqrt(maxAcc2);

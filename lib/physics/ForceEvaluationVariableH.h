@@ -360,13 +360,7 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
             acc[i] = a;
         }
     };
-    auto zeroStrip = [&](int st) {
-        const std::uint32_t b = stripSet.firstParticle(st), e = stripSet.firstParticle(st + 1);
-        for (std::uint32_t i = b; i < e; ++i) {
-            acc[i] = Vec<D>::zero();
-            drho[i] = 0;
-        }
-    };
+    auto zeroStrip = [&](int st) { clearStripSums(stripSet, st, acc, drho); };
 
 #pragma omp parallel reduction(max : maxMu, maxAcc2, maxC)
     {
