@@ -87,6 +87,17 @@ SPH_HOST_DEVICE inline SegmentFrame segmentFrame(const Vec2& x, const Vec2& a, c
     return {dot(x - a, n), dot(a - x, t), dot(b - x, t)};
 }
 
+// The part of the segment (frame f) inside the support of radius R about x: ad = |d| and
+// [t1, t2] = [ta, tb] clipped to |t| <= sqrt(R^2 - d^2). False when none of it is inside.
+SPH_HOST_DEVICE inline bool clipToSupport(const SegmentFrame& f, Real R, Real& ad, Real& t1, Real& t2) {
+    ad = std::fabs(f.d);
+    if (ad >= R) return false;
+    const Real T = std::sqrt(R * R - f.d * f.d);
+    t1 = f.ta > -T ? f.ta : -T;
+    t2 = f.tb < T ? f.tb : T;
+    return t2 > t1;
+}
+
 // The sub-triangle (foot p, edge a -> b) of a triangle in 3-D: perpendicular distance e from
 // p to the edge line, polar angles phiA < phiB of the end points measured from that
 // perpendicular, and the orientation (+1: counter-clockwise about n).
@@ -127,11 +138,8 @@ SPH_HOST_DEVICE inline EdgeWedge edgeWedge(const Vec3& p, const Vec3& a, const V
 SPH_HOST_DEVICE inline Real gammaDefectSegment(const IntegralKernel<2>& K, const Vec2& x,
                                                const Vec2& a, const Vec2& b, const Vec2& n) {
     const integral::SegmentFrame f = integral::segmentFrame(x, a, b, n);
-    const Real ad = std::fabs(f.d);
-    if (ad >= K.R) return 0;
-    const Real T = std::sqrt(K.R * K.R - f.d * f.d);
-    const Real t1 = f.ta > -T ? f.ta : -T, t2 = f.tb < T ? f.tb : T;
-    if (!(t2 > t1)) return 0;
+    Real ad, t1, t2;
+    if (!integral::clipToSupport(f, K.R, ad, t1, t2)) return 0;
     const Real angle = std::atan2(t2, ad) - std::atan2(t1, ad);
     Real rest = 0;
     if (ad > 0) {
@@ -159,11 +167,8 @@ SPH_HOST_DEVICE inline Real gammaDefectSegment(const IntegralKernel<2>& K, const
 SPH_HOST_DEVICE inline Real wIntegralSegment(const IntegralKernel<2>& K, const Vec2& x,
                                              const Vec2& a, const Vec2& b, const Vec2& n) {
     const integral::SegmentFrame f = integral::segmentFrame(x, a, b, n);
-    const Real ad = std::fabs(f.d);
-    if (ad >= K.R) return 0;
-    const Real T = std::sqrt(K.R * K.R - f.d * f.d);
-    const Real t1 = f.ta > -T ? f.ta : -T, t2 = f.tb < T ? f.tb : T;
-    if (!(t2 > t1)) return 0;
+    Real ad, t1, t2;
+    if (!integral::clipToSupport(f, K.R, ad, t1, t2)) return 0;
     Real breaks[2 * integral::kMaxPieces + 1];
     int nb = 0;
     integral::addBreak(breaks, nb, 0, t1, t2);

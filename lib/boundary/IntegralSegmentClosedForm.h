@@ -77,11 +77,8 @@ inline int kernelCoefficientCount(const IntegralKernel<2>& K) {
 SPH_HOST_DEVICE inline Real wIntegralSegmentClosed(const IntegralKernel<2>& K, int nc, const Vec2& x, const Vec2& a,
                                                    const Vec2& b, const Vec2& n) {
     const integral::SegmentFrame f = integral::segmentFrame(x, a, b, n);
-    const Real ad = std::fabs(f.d);
-    if (ad >= K.R) return 0;
-    const Real T = std::sqrt(K.R * K.R - f.d * f.d);
-    const Real t1 = f.ta > -T ? f.ta : -T, t2 = f.tb < T ? f.tb : T;
-    if (!(t2 > t1)) return 0;
+    Real ad, t1, t2;
+    if (!integral::clipToSupport(f, K.R, ad, t1, t2)) return 0;
     Real breaks[2 * integral::kMaxPieces + 1];
     int nb = 0;
     integral::addBreak(breaks, nb, 0, t1, t2);
@@ -153,11 +150,8 @@ SPH_HOST_DEVICE inline Real wIntegralSegmentByEnds(const IntegralKernel<2>& K, i
 SPH_HOST_DEVICE inline Real gammaDefectSegmentClosed(const IntegralKernel<2>& K, int ncM, const Vec2& x,
                                                      const Vec2& a, const Vec2& b, const Vec2& n) {
     const integral::SegmentFrame f = integral::segmentFrame(x, a, b, n);
-    const Real ad = std::fabs(f.d);
-    if (ad >= K.R) return 0;
-    const Real T = std::sqrt(K.R * K.R - f.d * f.d);
-    const Real t1 = f.ta > -T ? f.ta : -T, t2 = f.tb < T ? f.tb : T;
-    if (!(t2 > t1)) return 0;
+    Real ad, t1, t2;
+    if (!integral::clipToSupport(f, K.R, ad, t1, t2)) return 0;
     const Real angle = std::atan2(t2, ad) - std::atan2(t1, ad);
     Real rest = 0;
     if (ad > 0) {
