@@ -12,6 +12,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <stdexcept>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -461,6 +462,53 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     in_.fluidStart = fluidStart_.data();
     in_.fluidIdx = fluidIdx_.data();
     return in_;
+}
+
+template <int D>
+typename IntegralBoundary<D>::TransportState IntegralBoundary<D>::transportState(const std::vector<std::int64_t>& ids) const {
+    TransportState s;
+    s.evaluations = evaluations_;
+    const std::size_t n = ids.size();
+    s.gamma.assign(n, 1);
+    s.h.assign(n, 0);
+    s.gradGamma.assign(n, Vec<D>::zero());
+    s.position.assign(n, Vec<D>::zero());
+    s.seen.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto id = std::size_t(ids[i]);
+        if (id >= seen_.size() || !seen_[id]) continue;
+        s.gamma[i] = gammaById_[id];
+        s.h[i] = hById_[id];
+        s.gradGamma[i] = gradById_[id];
+        s.position[i] = xById_[id];
+        s.seen[i] = 1;
+    }
+    return s;
+}
+
+template <int D>
+void IntegralBoundary<D>::setTransportState(const std::vector<std::int64_t>& ids, const TransportState& s) {
+    const std::size_t n = ids.size();
+    if (s.gamma.size() != n || s.h.size() != n || s.gradGamma.size() != n || s.position.size() != n ||
+        s.seen.size() != n)
+        throw std::invalid_argument("IntegralBoundary::setTransportState: arrays not of the particles' size");
+    std::size_t nId = 0;
+    for (std::size_t i = 0; i < n; ++i) nId = std::max(nId, std::size_t(ids[i]) + 1);
+    gammaById_.assign(std::max(nId, gammaById_.size()), 1);
+    hById_.assign(gammaById_.size(), 0);
+    gradById_.assign(gammaById_.size(), Vec<D>::zero());
+    xById_.assign(gammaById_.size(), Vec<D>::zero());
+    seen_.assign(gammaById_.size(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!s.seen[i]) continue;
+        const auto id = std::size_t(ids[i]);
+        gammaById_[id] = s.gamma[i];
+        hById_[id] = s.h[i];
+        gradById_[id] = s.gradGamma[i];
+        xById_[id] = s.position[i];
+        seen_[id] = 1;
+    }
+    evaluations_ = s.evaluations;
 }
 
 template class IntegralBoundary<2>;

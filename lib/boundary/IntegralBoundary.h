@@ -86,6 +86,20 @@ public:
     std::size_t sharedEdgeCount() const { return nSharedEdges_; }   // 3-D: edges of two coplanar elements
     std::size_t sharedReuseCount() const { return sharedReused_; }  // edge values reused, last update
 
+    // What a restart needs to continue bit for bit (state.h5 /extra, docs/output-formats.md):
+    // each particle's transport state from the last evaluation (gamma, grad gamma, position and
+    // h, and whether it has one) and the evaluation counter that sets the anchor phase.
+    struct TransportState {
+        std::int64_t evaluations = 0;
+        std::vector<Real> gamma, h;
+        std::vector<Vec<D>> gradGamma, position;
+        std::vector<std::uint8_t> seen;
+    };
+    // For the particles of the given ids, in that order (never evaluated: seen = 0).
+    TransportState transportState(const std::vector<std::int64_t>& ids) const;
+    // The inverse, before the first update; throws std::invalid_argument if a size is not ids'.
+    void setTransportState(const std::vector<std::int64_t>& ids, const TransportState& s);
+
 private:
     BoundaryElementSet<D> e_;
     Vec<D> lo_, hi_;

@@ -90,6 +90,7 @@ public:
     void setIntegralWalls(BoundaryElementSet<D> elements, const Schemes& schemes, const ViscositySettings& viscosity,
                           int anchorEvery, Real dp);
     const IntegralBoundary<D>* integral() const { return integral_.get(); }   // null unless boundary: integral
+    IntegralBoundary<D>* integral() { return integral_.get(); }   // a restart sets its transport state
 
     // Variable resolution (system/refinementDict): switches to the variable-h force model
     // (physics/ForceEvaluationVariableH.h) and builds the adapt step; call once, before the first

@@ -81,6 +81,41 @@ double adjustToWriteTime(double dt, double t, double tWrite) {
     return remaining / nWhole;
 }
 
+// INTEGRAL: the transport state of gamma written beside the particles (state.h5 /extra,
+// docs/output-formats.md), so that a restart continues bit for bit. A state written without it
+// (another wall method, an older version) starts with gamma exact on every particle.
+template <int D>
+void restoreIntegralTransport(IntegralBoundary<D>& b, const std::vector<std::int64_t>& ids, const std::vector<ExtraArray>& extras,
+                              double evaluations, const fs::path& file) {
+    const auto find = [&](const char* name, int components) -> const std::vector<double>& {
+        for (const auto& e : extras)
+            if (e.name == name && e.components == components) return e.data;
+        throw RunError(file.string() + ": /extra/" + name + " with " + std::to_string(components) +
+                       " component(s) is missing (an INTEGRAL run writes it; a restart needs it)");
+    };
+    const auto& gamma = find("integralGamma", 1);
+    const auto& grad = find("integralGradGamma", D);
+    const auto& x = find("integralPosition", D);
+    const auto& h = find("integralH", 1);
+    const auto& seen = find("integralSeen", 1);
+    typename IntegralBoundary<D>::TransportState ts;
+    ts.evaluations = std::int64_t(evaluations);
+    const std::size_t n = ids.size();
+    ts.gamma.assign(gamma.begin(), gamma.end());
+    ts.h.assign(h.begin(), h.end());
+    ts.gradGamma.resize(n);
+    ts.position.resize(n);
+    ts.seen.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {   // the state file checked each extra's size: n * components
+        for (int k = 0; k < D; ++k) {
+            ts.gradGamma[i][k] = grad[i * D + k];
+            ts.position[i][k] = x[i * D + k];
+        }
+        ts.seen[i] = seen[i] != 0;
+    }
+    b.setTransportState(ids, ts);
+}
+
 template <int D>
 class Run {
 public:
@@ -89,6 +124,7 @@ public:
         ParticleSet<D> particles;
         std::vector<ExtraArray> extras;
         readStateFile<D>(file, particles, info_, &extras);
+        const std::vector<std::int64_t> fileIds = particles.id;   // the order of the extras
         time_ = info_.time;
         step_ = info_.step;
 
@@ -182,6 +218,8 @@ public:
         }
         if (auto it = info_.scalars.find("verletStep"); it != info_.scalars.end())
             solver_->verletStepCounter() = std::int64_t(it->second);
+        if (auto* b = solver_->integral(); b && info_.scalars.count("integralEvaluations"))
+            restoreIntegralTransport(*b, fileIds, extras, info_.scalars.at("integralEvaluations"), file);
         if (auto it = info_.scalars.find("dtInitial"); it != info_.scalars.end()) dtInitial_ = it->second;
         if (auto it = info_.strings.find("excludedIds"); it != info_.strings.end()) {
             std::istringstream in(it->second);
@@ -380,6 +418,21 @@ private:
                     for (int k = 0; k < D; ++k) v.data.push_back(vi[k]);
                 extras.push_back(std::move(v));
                 extras.push_back(ExtraArray{"verletPreviousDensity", 1, solver_->verletPreviousDensity()});
+            }
+            if (const auto* b = solver_->integral()) {   // INTEGRAL: gamma's transport state
+                const auto ts = b->transportState(P.id);
+                info.scalars["integralEvaluations"] = double(ts.evaluations);
+                ExtraArray g{"integralGradGamma", D, {}}, x{"integralPosition", D, {}}, seen{"integralSeen", 1, {}};
+                for (std::size_t i = 0; i < P.size(); ++i) {
+                    for (int k = 0; k < D; ++k) g.data.push_back(ts.gradGamma[i][k]);
+                    for (int k = 0; k < D; ++k) x.data.push_back(ts.position[i][k]);
+                    seen.data.push_back(ts.seen[i]);
+                }
+                extras.push_back(ExtraArray{"integralGamma", 1, ts.gamma});
+                extras.push_back(std::move(g));
+                extras.push_back(std::move(x));
+                extras.push_back(ExtraArray{"integralH", 1, ts.h});
+                extras.push_back(std::move(seen));
             }
             writeStateFile<D>(dir / "state.h5", P, info, extras);
         }

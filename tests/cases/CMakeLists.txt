@@ -181,6 +181,21 @@ add_test(NAME restart_refinement_lust COMMAND ${S}/restart.sh ${W}/restart_refin
   "system/refinementDict:regions={sweep: {box: {min: [-0.1, -0.1], max: [0.4, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
   "system/refinementDict:splitting={stencil: square}")
 set_tests_properties(restart_refinement_lust PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
+# INTEGRAL walls: gamma is transported between anchors (boundary/IntegralBoundary.h), so the
+# transport state and the anchor phase travel in state.h5 /extra (docs/output-formats.md); the
+# restart time 0.1 s is not an anchor evaluation. Uniform, and with the sweeping box (split
+# and merged particles take gamma at their own h).
+add_test(NAME restart_integral COMMAND ${S}/restart.sh ${W}/restart_integral ${T}/damBreak/damBreak2D 0.1 0.2
+  system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05)
+add_test(NAME restart_refinement_integral COMMAND ${S}/restart.sh ${W}/restart_refinement_integral ${T}/stillWater/stillWater2D 0.1 0.2
+  system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.05
+  system/refinementDict:maxLevel=1
+  "system/refinementDict:regions={sweep: {box: {min: [-0.1, -0.1], max: [0.4, 2.0]}, level: 1, motion: {type: linear, velocity: [2.0, 0]}}}"
+  "system/refinementDict:splitting={stencil: square}")
+# 3-D (triangles, anchors every 20 evaluations; about 5 s of one core)
+add_test(NAME restart_integral3D COMMAND ${S}/restart.sh ${W}/restart_integral3D ${T}/damBreak/damBreak3D 0.05 0.1
+  system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05 system/controlDict:writeInterval=0.025)
+set_tests_properties(restart_integral restart_refinement_integral restart_integral3D PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 # physics: stillWater2D variant VR1 (one level of refinement in the right part of the tank,
 # system/refinementDict.VR1) at dp 0.05 for 5 s (about 17,000 steps, a few minutes on one
 # thread): pressure along a coarse vertical line (x = 0.5) and one through both resolutions
