@@ -16,9 +16,9 @@ function(sph_case_run name labels)
   add_test(NAME ${name} COMMAND ${S}/runCase.sh ${W}/${name} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "${ENV_VARS}" FIXTURES_SETUP ${name})
 endfunction()
-function(sph_case_check name fixture labels)
+function(sph_case_check name fixture labels)   # fixture: one name or a ;-list
   add_test(NAME ${name} COMMAND ${ARGN})
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "${ENV_VARS}" FIXTURES_REQUIRED ${fixture})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "${ENV_VARS}" FIXTURES_REQUIRED "${fixture}")
 endfunction()
 
 # ---- tutorials end to end at a coarse dp, and ParaView/VTK loads what they wrote
@@ -219,6 +219,20 @@ sph_case_check(target_stillWater2D_VR1_coarseLine physics_stillWater2D_VR1 targe
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 0.5 0.05 0.02)
 sph_case_check(target_stillWater2D_VR1_mixedLine physics_stillWater2D_VR1 target
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 1.5 0.05 0.02)
+# The pressure jump across the refined box's left edge (x = 1.0) against the uniform run's
+# noise (the issue's "no pressure jump at the resolution interface larger than the uniform run's
+# noise"; sphCheck interfaceJump): the uniform reference is VR0 at the same dp and time.
+# Measured in the seventh session: RMS jump 22.4 Pa over 10 rows (the finer side lower, up to
+# 42 Pa, about 0.3 % of the local pressure), the uniform run's noise 12.3 Pa: 1.82 times it, so
+# a `target` (an open goal, failing today).
+sph_case_run(physics_stillWater2D_VR0_dp005 physics ${T}/stillWater/stillWater2D
+  system/preProcessDict:dp=0.05 system/controlDict:writeInterval=1)
+# the reference itself holds the uniform still-water bounds at this dp (5 % and 2 % of
+# sqrt(g H), as physics_stillWater2D at dp 0.025): measured 2.11 % (x = 1.0) and 1.65 %
+sph_case_check(physics_stillWater2D_VR0_dp005_hydrostatic physics_stillWater2D_VR0_dp005 physics
+  $<TARGET_FILE:sphCheck> hydrostatic ${W}/physics_stillWater2D_VR0_dp005 5 1.0 0.05 0.02)
+sph_case_check(target_stillWater2D_VR1_interfaceJump "physics_stillWater2D_VR1;physics_stillWater2D_VR0_dp005" target
+  $<TARGET_FILE:sphCheck> interfaceJump ${W}/physics_stillWater2D_VR1 5 1.0 ${W}/physics_stillWater2D_VR0_dp005)
 sph_case_check(physics_stillWater2D_VR1_mass physics_stillWater2D_VR1 physics
   $<TARGET_FILE:sphCheck> massVR ${W}/physics_stillWater2D_VR1)
 sph_case_check(physics_stillWater2D_VR1_inside physics_stillWater2D_VR1 physics

@@ -14,6 +14,8 @@
 //   sphCheck identical FILE_A FILE_B                 two state.h5 hold bit-identical particles
 //   sphCheck gap CASE TIME FLOOR XMIN XMAX MAXGAP    fluid-floor gap of the lowest row (2-D)
 //   sphCheck hydrostaticVR CASE TIME X TOL SPEEDFRAC as hydrostatic, for variable resolution (2-D)
+//   sphCheck interfaceJump CASE TIME X REFERENCE     pressure jump across the vertical resolution interface
+//                                                    near x = X against the uniform REFERENCE run's noise (2-D)
 //   sphCheck hydrostaticTank CASE TIME TOL SPEEDFRAC XMIN [YMIN] XMAX [YMAX] FLOOR
 //                                                    rows over the tank vs rho g (H - z), H from the volume
 //   sphCheck tankGap CASE TIME XMIN YMIN ZMIN XMAX YMAX MINGAP   3-D box tank: nearest fluid particle
@@ -504,6 +506,25 @@ int dimensionOf(const fs::path& caseDir) {
     throw std::runtime_error("no state.h5 in " + caseDir.string());
 }
 
+// The level a variable-resolution state's water volume gives, and its floor: each particle's
+// own spacing dp_i = (m_i/rho_i)^(1/2) bounds the fluid (floor, side walls), H = floor + volume /
+// width (2-D).
+struct VolumeLevel {
+    double floor, H;
+};
+VolumeLevel volumeLevel(const ParticleSet<2>& P) {
+    double floor = 1e30, xmin = 1e30, xmax = -1e30, volume = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != 0) continue;
+        const double dpi = std::sqrt(P.mass[i] / P.rho[i]);
+        floor = std::min(floor, P.x[i][1] - 0.5 * dpi);
+        xmin = std::min(xmin, P.x[i][0] - 0.5 * dpi);
+        xmax = std::max(xmax, P.x[i][0] + 0.5 * dpi);
+        volume += P.mass[i] / P.rho[i];
+    }
+    return {floor, floor + volume / (xmax - xmin)};
+}
+
 // hydrostatic for a variable-resolution state: each particle's own spacing
 // dp_i = (m_i/rho_i)^(1/2) (not the base dp) bounds the fluid (floor, side walls) and so the level
 // H = floor + volume / width; rows of the base dp. Also prints, per refinement level, the
@@ -514,7 +535,8 @@ int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, do
     const TaitPressure pressure(L.info);
     const double dp = attr(L.info, "dp"), h = attr(L.info, "h");
     const double g = 9.81;
-    double floor = 1e30, xmin = 1e30, xmax = -1e30, vmax = 0, volume = 0;
+    const auto [floor, H] = volumeLevel(P);
+    double vmax = 0;
     struct LevelStat {
         std::size_t n = 0;
         double vmax = 0, x = 0, y = 0;
@@ -522,12 +544,7 @@ int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, do
     std::vector<LevelStat> levels;
     for (std::size_t i = 0; i < P.size(); ++i) {
         if (P.type[i] != 0) continue;
-        const double dpi = std::sqrt(P.mass[i] / P.rho[i]);
-        floor = std::min(floor, P.x[i][1] - 0.5 * dpi);
-        xmin = std::min(xmin, P.x[i][0] - 0.5 * dpi);
-        xmax = std::max(xmax, P.x[i][0] + 0.5 * dpi);
         vmax = std::max(vmax, norm(P.v[i]));
-        volume += P.mass[i] / P.rho[i];
         const std::size_t l = static_cast<std::size_t>(std::max<int>(P.level[i], 0));
         if (levels.size() <= l) levels.resize(l + 1);
         auto& st = levels[l];
@@ -538,7 +555,6 @@ int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, do
             st.y = P.x[i][1];
         }
     }
-    const double H = floor + volume / (xmax - xmin);
     PressureRows rows(floor, dp, int((H - floor) / dp) + 2);
     for (std::size_t i = 0; i < P.size(); ++i)
         if (P.type[i] == 0 && std::fabs(P.x[i][0] - X) <= 2 * dp) rows.add(P.x[i][1], pressure(P.rho[i]));
@@ -549,6 +565,82 @@ int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, do
                     levels[l].vmax, levels[l].x, levels[l].y);
     const RowVerdict v = checkRows(rows, H, h, pressure.rho0, g, tol);
     return rowsAndSpeedVerdict(v, tol, vmax, std::sqrt(g * (H - floor)), speedFrac);
+}
+
+// Issue 5: "no pressure jump at the resolution interface larger than the uniform run's noise".
+// In the band |x - X| <= 2 dp (base dp) of the refined state, per particle row dp thick, the
+// mean pressure error e = p - rho0 g (H - z) of the finer particles (a level above the band's
+// lowest) minus that of the coarser ones is the row's jump. The noise is the uniform REFERENCE
+// run's at the same time: the pooled standard deviation of e within the rows of the same band
+// (the particle-to-particle scatter of its pressure). Rows from the floor to the first kernel
+// layer under the surface (z < H - 2h) with at least 2 particles on each side (reference: 3 in
+// the row) count. Passes if the RMS of the rows' jumps is within the noise: a systematic jump
+// (a ratio of pressures, growing with depth) shows in the RMS, while a jump made only of the
+// two sides' sampling noise has an RMS of about 0.6 of it (sqrt(1/4 + 1/8) for 4 coarse and 8
+// fine particles a row). Also fails on fewer than 5 rows.
+int interfaceJump(const fs::path& caseDir, const std::string& time, double X, const fs::path& refDir) {
+    auto L = load<2>(caseDir / time / "state.h5");
+    auto R = load<2>(refDir / time / "state.h5");
+    const TaitPressure pressure(L.info), refPressure(R.info);
+    const double dp = attr(L.info, "dp"), h = attr(L.info, "h"), g = 9.81;
+    const VolumeLevel lv = volumeLevel(L.P), rv = volumeLevel(R.P);
+    int lowest = 127;
+    for (std::size_t i = 0; i < L.P.size(); ++i)
+        if (L.P.type[i] == 0 && std::fabs(L.P.x[i][0] - X) <= 2 * dp) lowest = std::min<int>(lowest, L.P.level[i]);
+    const int rows = int((lv.H - lv.floor) / dp) + 2;
+    std::vector<double> sumC(rows, 0), sumF(rows, 0), sumZ(rows, 0);
+    std::vector<int> nC(rows, 0), nF(rows, 0);
+    for (std::size_t i = 0; i < L.P.size(); ++i) {
+        if (L.P.type[i] != 0 || std::fabs(L.P.x[i][0] - X) > 2 * dp) continue;
+        const double z = L.P.x[i][1];
+        const int k = std::clamp(int((z - lv.floor) / dp), 0, rows - 1);
+        const double e = pressure(L.P.rho[i]) - pressure.rho0 * g * (lv.H - z);
+        sumZ[k] += z;
+        if (L.P.level[i] > lowest) sumF[k] += e, ++nF[k];
+        else sumC[k] += e, ++nC[k];
+    }
+    // the reference's scatter per row (its own level and floor)
+    const int rrows = int((rv.H - rv.floor) / dp) + 2;
+    std::vector<double> s1(rrows, 0), s2(rrows, 0), rz(rrows, 0);
+    std::vector<int> rn(rrows, 0);
+    for (std::size_t i = 0; i < R.P.size(); ++i) {
+        if (R.P.type[i] != 0 || std::fabs(R.P.x[i][0] - X) > 2 * dp) continue;
+        const double z = R.P.x[i][1];
+        const int k = std::clamp(int((z - rv.floor) / dp), 0, rrows - 1);
+        const double e = refPressure(R.P.rho[i]) - refPressure.rho0 * g * (rv.H - z);
+        s1[k] += e, s2[k] += e * e, rz[k] += z, ++rn[k];
+    }
+    double pooled = 0;
+    int dof = 0;
+    for (int k = 0; k < rrows; ++k) {
+        if (rn[k] < 3 || rz[k] / rn[k] >= rv.H - 2 * h) continue;
+        pooled += s2[k] - s1[k] * s1[k] / rn[k];
+        dof += rn[k] - 1;
+    }
+    const double noise = dof > 0 ? std::sqrt(pooled / dof) : 0;
+    std::printf("interfaceJump: t = %s, column x = %.3f +- %.3f m, levels %d | above; H = %.4f m, floor %.4f m; "
+                "reference %s: H = %.4f m, pressure noise %.1f Pa (pooled over %d degrees of freedom)\n",
+                time.c_str(), X, 2 * dp, lowest, lv.H, lv.floor, refDir.string().c_str(), rv.H, noise, dof);
+    std::printf("  %8s %4s %4s %12s %12s %10s %8s\n", "z [m]", "nC", "nF", "e coarse", "e fine", "jump [Pa]",
+                "/noise");
+    double sumJ2 = 0, worst = 0;
+    int checked = 0;
+    for (int k = 0; k < rows; ++k) {
+        if (nC[k] < 2 || nF[k] < 2) continue;
+        const double z = sumZ[k] / (nC[k] + nF[k]);
+        if (z >= lv.H - 2 * h) continue;
+        const double eC = sumC[k] / nC[k], eF = sumF[k] / nF[k], jump = eF - eC;
+        sumJ2 += jump * jump;
+        worst = std::max(worst, std::fabs(jump));
+        ++checked;
+        std::printf("  %8.4f %4d %4d %12.1f %12.1f %10.1f %8.2f\n", z, nC[k], nF[k], eC, eF, jump,
+                    noise > 0 ? jump / noise : 0.0);
+    }
+    const double rms = checked ? std::sqrt(sumJ2 / checked) : 0;
+    std::printf("  %d rows: RMS jump %.1f Pa, largest %.1f Pa; the uniform run's noise %.1f Pa: RMS jump / noise = %.2f "
+                "(limit 1)\n",
+                checked, rms, worst, noise, noise > 0 ? rms / noise : 0.0);
+    return checked < 5 || !(noise > 0) || rms > noise ? 1 : 0;
 }
 
 // Splitting and coalescing conserve mass exactly but change particle counts and ids: the total
@@ -769,6 +861,8 @@ int main(int argc, char** argv) {
         if (cmd == "massVR" && argc == 3) return dimensionOf(argv[2]) == 2 ? massVR<2>(argv[2]) : massVR<3>(argv[2]);
         if (cmd == "hydrostaticVR" && argc == 7)
             return hydrostaticVR(argv[2], argv[3], std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6]));
+        if (cmd == "interfaceJump" && argc == 6)
+            return interfaceJump(argv[2], argv[3], std::stod(argv[4]), argv[5]);
         if (cmd == "identical" && argc == 4)
             return stateFileDimension(argv[2]) == 2 ? identical<2>(argv[2], argv[3]) : identical<3>(argv[2], argv[3]);
         std::cerr << "usage: see the header of tests/cases/sphCheck.cpp\n";
