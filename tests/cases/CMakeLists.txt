@@ -219,12 +219,13 @@ sph_case_check(target_stillWater2D_VR1_coarseLine physics_stillWater2D_VR1 targe
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 0.5 0.05 0.02)
 sph_case_check(target_stillWater2D_VR1_mixedLine physics_stillWater2D_VR1 target
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1 5 1.5 0.05 0.02)
-# The pressure jump across the refined box's left edge (x = 1.0) against the uniform run's
-# noise (the issue's "no pressure jump at the resolution interface larger than the uniform run's
-# noise"; sphCheck interfaceJump): the uniform reference is VR0 at the same dp and time.
-# Measured in the seventh session: RMS jump 22.4 Pa over 10 rows (the finer side lower, up to
-# 42 Pa, about 0.3 % of the local pressure), the uniform run's noise 12.3 Pa: 1.82 times it, so
-# a `target` (an open goal, failing today).
+# The pressure jump across the refined box's left edge against the uniform run's noise (the
+# issue's "no pressure jump at the resolution interface larger than the uniform run's noise";
+# sphCheck interfaceJump): the uniform reference is VR0 at the same dp and time. The band is
+# centred half a base spacing outside the box (x = 0.975), where the edge row's daughters reach.
+# Measured in the seventh session: RMS jump 25.9 Pa over 18 rows (the finer side lower, up to
+# 49 Pa, about 0.3 % of the local pressure), the uniform run's noise 14.3 Pa: 1.82 times it, so
+# a `target` (an open goal, failing today; 0.31-0.86 at 2-4 s, while the uniform run still rings).
 sph_case_run(physics_stillWater2D_VR0_dp005 physics ${T}/stillWater/stillWater2D
   system/preProcessDict:dp=0.05 system/controlDict:writeInterval=1)
 # the reference itself holds the uniform still-water bounds at this dp (5 % and 2 % of
@@ -232,7 +233,7 @@ sph_case_run(physics_stillWater2D_VR0_dp005 physics ${T}/stillWater/stillWater2D
 sph_case_check(physics_stillWater2D_VR0_dp005_hydrostatic physics_stillWater2D_VR0_dp005 physics
   $<TARGET_FILE:sphCheck> hydrostatic ${W}/physics_stillWater2D_VR0_dp005 5 1.0 0.05 0.02)
 sph_case_check(target_stillWater2D_VR1_interfaceJump "physics_stillWater2D_VR1;physics_stillWater2D_VR0_dp005" target
-  $<TARGET_FILE:sphCheck> interfaceJump ${W}/physics_stillWater2D_VR1 5 1.0 ${W}/physics_stillWater2D_VR0_dp005)
+  $<TARGET_FILE:sphCheck> interfaceJump ${W}/physics_stillWater2D_VR1 5 0.975 ${W}/physics_stillWater2D_VR0_dp005)
 sph_case_check(physics_stillWater2D_VR1_mass physics_stillWater2D_VR1 physics
   $<TARGET_FILE:sphCheck> massVR ${W}/physics_stillWater2D_VR1)
 sph_case_check(physics_stillWater2D_VR1_inside physics_stillWater2D_VR1 physics
@@ -332,6 +333,15 @@ sph_case_check(long_stillWater2D_VR2_dp005_mass long_stillWater2D_VR2_dp005 long
   $<TARGET_FILE:sphCheck> massVR ${W}/long_stillWater2D_VR2_dp005)
 sph_case_check(long_stillWater2D_VR2_dp005_inside long_stillWater2D_VR2_dp005 long
   $<TARGET_FILE:sphCheck> inside ${W}/long_stillWater2D_VR2_dp005 0 0 2 2)
+# The two interfaces' pressure jumps against the uniform run's noise (as VR1's above, half a base
+# spacing outside each box): measured at 5 s, level 1|2 (x = 1.075) 0.34 of the noise (RMS 3.7 Pa
+# against 10.8 Pa: met), level 0|1 (x = 0.575) 1.16 (25.5 Pa against 22.0 Pa: a `target`).
+sph_case_check(long_stillWater2D_VR2_dp005_interfaceJump12
+  "long_stillWater2D_VR2_dp005;physics_stillWater2D_VR0_dp005" long
+  $<TARGET_FILE:sphCheck> interfaceJump ${W}/long_stillWater2D_VR2_dp005 5 1.075 ${W}/physics_stillWater2D_VR0_dp005)
+sph_case_check(target_stillWater2D_VR2_interfaceJump01
+  "long_stillWater2D_VR2_dp005;physics_stillWater2D_VR0_dp005" target
+  $<TARGET_FILE:sphCheck> interfaceJump ${W}/long_stillWater2D_VR2_dp005 5 0.575 ${W}/physics_stillWater2D_VR0_dp005)
 sph_case_check(target_stillWater2D_VR2_coarseLine long_stillWater2D_VR2_dp005 target
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/long_stillWater2D_VR2_dp005 5 0.3 0.05 0.02)
 sph_case_check(target_stillWater2D_VR2_mixedLine long_stillWater2D_VR2_dp005 target

@@ -569,8 +569,8 @@ int hydrostaticVR(const fs::path& caseDir, const std::string& time, double X, do
 
 // Issue 5: "no pressure jump at the resolution interface larger than the uniform run's noise".
 // In the band |x - X| <= 2 dp (base dp) of the refined state, per particle row dp thick, the
-// mean pressure error e = p - rho0 g (H - z) of the finer particles (a level above the band's
-// lowest) minus that of the coarser ones is the row's jump. The noise is the uniform REFERENCE
+// mean pressure error e = p - rho0 g (H - z) of the finer particles (a level above the row's
+// lowest in the band) minus that of the coarser ones is the row's jump. The noise is the uniform REFERENCE
 // run's at the same time: the pooled standard deviation of e within the rows of the same band
 // (the particle-to-particle scatter of its pressure). Rows from the floor to the first kernel
 // layer under the surface (z < H - 2h) with at least 2 particles on each side (reference: 3 in
@@ -584,19 +584,23 @@ int interfaceJump(const fs::path& caseDir, const std::string& time, double X, co
     const TaitPressure pressure(L.info), refPressure(R.info);
     const double dp = attr(L.info, "dp"), h = attr(L.info, "h"), g = 9.81;
     const VolumeLevel lv = volumeLevel(L.P), rv = volumeLevel(R.P);
-    int lowest = 127;
-    for (std::size_t i = 0; i < L.P.size(); ++i)
-        if (L.P.type[i] == 0 && std::fabs(L.P.x[i][0] - X) <= 2 * dp) lowest = std::min<int>(lowest, L.P.level[i]);
     const int rows = int((lv.H - lv.floor) / dp) + 2;
+    const auto band = [&](std::size_t i) { return L.P.type[i] == 0 && std::fabs(L.P.x[i][0] - X) <= 2 * dp; };
+    const auto rowOf = [&](double z) { return std::clamp(int((z - lv.floor) / dp), 0, rows - 1); };
+    // per row, its lowest level in the band is the coarse side (a box of level 2 above a level-1
+    // strip: each row sees the interface it crosses)
+    std::vector<int> lowest(rows, 127);
+    for (std::size_t i = 0; i < L.P.size(); ++i)
+        if (band(i)) lowest[rowOf(L.P.x[i][1])] = std::min<int>(lowest[rowOf(L.P.x[i][1])], L.P.level[i]);
     std::vector<double> sumC(rows, 0), sumF(rows, 0), sumZ(rows, 0);
-    std::vector<int> nC(rows, 0), nF(rows, 0);
+    std::vector<int> nC(rows, 0), nF(rows, 0), fineLevel(rows, 0);
     for (std::size_t i = 0; i < L.P.size(); ++i) {
-        if (L.P.type[i] != 0 || std::fabs(L.P.x[i][0] - X) > 2 * dp) continue;
+        if (!band(i)) continue;
         const double z = L.P.x[i][1];
-        const int k = std::clamp(int((z - lv.floor) / dp), 0, rows - 1);
+        const int k = rowOf(z);
         const double e = pressure(L.P.rho[i]) - pressure.rho0 * g * (lv.H - z);
         sumZ[k] += z;
-        if (L.P.level[i] > lowest) sumF[k] += e, ++nF[k];
+        if (L.P.level[i] > lowest[k]) sumF[k] += e, ++nF[k], fineLevel[k] = std::max<int>(fineLevel[k], L.P.level[i]);
         else sumC[k] += e, ++nC[k];
     }
     // the reference's scatter per row (its own level and floor)
@@ -618,11 +622,11 @@ int interfaceJump(const fs::path& caseDir, const std::string& time, double X, co
         dof += rn[k] - 1;
     }
     const double noise = dof > 0 ? std::sqrt(pooled / dof) : 0;
-    std::printf("interfaceJump: t = %s, column x = %.3f +- %.3f m, levels %d | above; H = %.4f m, floor %.4f m; "
+    std::printf("interfaceJump: t = %s, column x = %.3f +- %.3f m; H = %.4f m, floor %.4f m; "
                 "reference %s: H = %.4f m, pressure noise %.1f Pa (pooled over %d degrees of freedom)\n",
-                time.c_str(), X, 2 * dp, lowest, lv.H, lv.floor, refDir.string().c_str(), rv.H, noise, dof);
-    std::printf("  %8s %4s %4s %12s %12s %10s %8s\n", "z [m]", "nC", "nF", "e coarse", "e fine", "jump [Pa]",
-                "/noise");
+                time.c_str(), X, 2 * dp, lv.H, lv.floor, refDir.string().c_str(), rv.H, noise, dof);
+    std::printf("  %8s %6s %4s %4s %12s %12s %10s %8s\n", "z [m]", "levels", "nC", "nF", "e coarse", "e fine",
+                "jump [Pa]", "/noise");
     double sumJ2 = 0, worst = 0;
     int checked = 0;
     for (int k = 0; k < rows; ++k) {
@@ -633,8 +637,8 @@ int interfaceJump(const fs::path& caseDir, const std::string& time, double X, co
         sumJ2 += jump * jump;
         worst = std::max(worst, std::fabs(jump));
         ++checked;
-        std::printf("  %8.4f %4d %4d %12.1f %12.1f %10.1f %8.2f\n", z, nC[k], nF[k], eC, eF, jump,
-                    noise > 0 ? jump / noise : 0.0);
+        std::printf("  %8.4f %3d|%-2d %4d %4d %12.1f %12.1f %10.1f %8.2f\n", z, lowest[k], fineLevel[k], nC[k], nF[k],
+                    eC, eF, jump, noise > 0 ? jump / noise : 0.0);
     }
     const double rms = checked ? std::sqrt(sumJ2 / checked) : 0;
     std::printf("  %d rows: RMS jump %.1f Pa, largest %.1f Pa; the uniform run's noise %.1f Pa: RMS jump / noise = %.2f "
