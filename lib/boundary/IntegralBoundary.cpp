@@ -12,7 +12,6 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
-#include <stdexcept>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -22,18 +21,21 @@ namespace sph {
 namespace {
 constexpr std::uint8_t fluidType = static_cast<std::uint8_t>(ParticleType::fluid);
 
-// Whether the foot of x on the element's plane (at signed distance d) lies on the element.
+// Whether the foot of x on the element's plane (at signed distance d) lies on the element,
+// its edges included to round-off (1e-12 of the edge length squared): a foot on the edge two
+// triangles share must count for at least one of them (both missed it, measured, for a foot on
+// a quad's diagonal; IntegralSafeguardTest).
 template <int D>
 bool footOnElement(const Vec<D>& x, const Vec<D>* v, const Vec<D>& n, Real d) {
     const Vec<D> p = x - n * d;
     if constexpr (D == 2) {
         const Vec<D> t = v[1] - v[0];
-        const Real u = dot(p - v[0], t);
-        return u >= 0 && u <= dot(t, t);
+        const Real u = dot(p - v[0], t), tt = dot(t, t);
+        return u >= -Real(1e-12) * tt && u <= (1 + Real(1e-12)) * tt;
     } else {
         for (int k = 0; k < 3; ++k) {   // p on the inner side of every edge
             const Vec3 e = v[(k + 1) % 3] - v[k];
-            if (dot(integral::cross(e, p - v[k]), n) < 0) return false;
+            if (dot(integral::cross(e, p - v[k]), n) < -Real(1e-12) * dot(e, e)) return false;
         }
         return true;
     }
@@ -324,7 +326,13 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         Vec<D> gg = Vec<D>::zero(), S = Vec<D>::zero();
         Real T = 0;
         std::size_t np = 0;
-        Real dNear = d0;   // nearest element plane with the foot on the element
+        // The safeguard's wall: the element plane nearest to x_i by |d| (within the support)
+        // with the foot of x_i on the element; dNear its signed distance (d0: none). Nearest
+        // by |d|, not by signed d: the far face of a body thinner than the support (the
+        // SPHERIC 2 obstacle, 2.7 dp deep at dp 0.06) has d < 0 for every particle in front
+        // of its near face, and as "the most penetrated wall" it pulled them through the body
+        // (docs/boundary-conditions.md "INTEGRAL", safeguard; IntegralSafeguardTest).
+        Real dNear = d0, aNear = Ki.R;
         Vec<D> nNear = Vec<D>::zero();
         egrid_.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t en) {
             for (std::uint32_t k = b; k < en; ++k) {
@@ -414,7 +422,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                 S += ggs * (rs * (pri + pS_[s] / (rs * rs)));
                 T += dot(ui, ggs);   // u_s = 0: fixed walls
                 const Real ds = dot(xi - v[0], e_.normal[s]);
-                if (ds < dNear && footOnElement<D>(xi, v, e_.normal[s], ds)) {
+                if (std::fabs(ds) < aNear && footOnElement<D>(xi, v, e_.normal[s], ds)) {
+                    aNear = std::fabs(ds);
                     dNear = ds;
                     nNear = e_.normal[s];
                 }
@@ -433,9 +442,11 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         gamma_[i] = gam;
         gradGamma_[i] = gg;
         // Impermeability safeguard (Monaghan 1994's repulsive wall force, only inside dp/4 of a
-        // wall; docs/boundary-conditions.md "INTEGRAL"): gamma_i acceleration (c0^2/dp)(1 - d/d0)^2 n.
+        // wall; docs/boundary-conditions.md "INTEGRAL"): gamma_i acceleration (c0^2/dp)(1 - d/d0)^2 n,
+        // q = 1 - d/d0 at most 2 (d = -d0: a particle that crossed the wall by d0 in a step;
+        // deeper, the push does not grow: it is already 4 c0^2/dp, 1.4e5 m/s^2 at dp 0.06).
         if (dNear < d0) {
-            const Real q = 1 - dNear / d0;
+            const Real q = std::min(1 - dNear / d0, Real(2));
             S += nNear * (gam * strength * q * q);
             ++repelled;
         }

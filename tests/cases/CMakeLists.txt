@@ -393,6 +393,25 @@ sph_case_run(physics_integral_damBreak2D physics ${T}/damBreak/damBreak2D
   system/sphSchemes:boundary=integral system/controlDict:writeInterval=0.05)
 sph_case_check(physics_integral_damBreak2D_inside physics_integral_damBreak2D physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_integral_damBreak2D 0 0 4 4)
+# SPHERIC 2 with INTEGRAL walls through the impact on the obstacle (issue 4; docs/boundary-conditions.md
+# "INTEGRAL", safeguard): spheric2DamBreak3D at dp 0.08 to 0.6 s (the surge reaches the obstacle at
+# 0.45 s). The obstacle (0.161 m deep) is thinner than the support (2.6 dp = 0.208 m): the
+# impermeability safeguard took its far face (signed distance -0.19 m) as the wall of a particle in
+# front of its near face and pushed it through the body (5e6 m/s^2 at dp 0.06); before the fix this run
+# stopped at t = 0.4546 s (stability guard, rho 1521 kg/m^3 at step 1130; at dp 0.06, 0.4763 s).
+# Checked: the run reaches 0.6 s (runCase.sh fails otherwise), no fluid outside the tank (its faces
+# on the dp 0.08 lattice: 3.2 x 0.96 x 0.96), none more than dp/4 = 0.02 m (the safeguard's reach)
+# inside the nominal obstacle box at any written time (measured: none inside it at all).
+# About 30 s of one core. Unit test: IntegralSafeguard2D/3D (tests/boundary/IntegralSafeguardTest.cpp).
+add_executable(checkOutsideBox checkOutsideBox.cpp)
+target_link_libraries(checkOutsideBox PRIVATE sphIO)
+sph_case_run(physics_integral_spheric2 physics ${T}/damBreak/spheric2DamBreak3D
+  system/sphSchemes:boundary=integral system/preProcessDict:dp=0.08 system/controlDict:endTime=0.6
+  system/controlDict:writeInterval=0.05)
+sph_case_check(physics_integral_spheric2_inside physics_integral_spheric2 physics
+  $<TARGET_FILE:sphCheck> inside ${W}/physics_integral_spheric2 0 0 0 3.2 0.96 0.96)
+sph_case_check(physics_integral_spheric2_obstacle physics_integral_spheric2 physics
+  $<TARGET_FILE:checkOutsideBox> ${W}/physics_integral_spheric2 0.6635 0.2955 0 0.8245 0.6985 0.161 0.02)
 
 # ---- physics: LUST walls (docs/boundary-conditions.md): no fluid particle crosses a wall of the
 # dam-break tank in the first second (impact on the right wall at t = 0.4 s, run-up, fall-back),
