@@ -14,7 +14,9 @@ namespace sph {
 
 // Wall particles are inert (never i, never a partner); each fluid particle's sums are
 // renormalised by gamma_i and completed with the surface terms S_i, T_i at its own h_i:
-// (acc_i + S_i)/gamma_i + g and (drho_i - rho_i T_i)/gamma_i (Ferrand et al. 2013, eqs. I-9, I-10).
+// (acc_i + S_i)/gamma_i + g and (drho_i - rho_i T_i)/gamma_i (Ferrand et al. 2013, eqs. I-9, I-10),
+// with the wall-lattice corrections of eqs. I-9w, I-10w at h_i inside the bracket when
+// IntegralInput::gradGamma is set (physics/IntegralWallLatticeDefect.h).
 struct IntegralWalls {
     static constexpr bool inertWalls = true;
     static constexpr const char* name = "INTEGRAL";
@@ -33,6 +35,16 @@ struct IntegralInput {
     // fluidIdx[fluidStart[c] .. fluidStart[c + 1]) (the pair loop visits only these).
     const std::uint32_t* fluidStart = nullptr;
     const std::uint32_t* fluidIdx = nullptr;
+    // grad gamma_i at each particle's own h, for the wall-lattice correction (eqs. I-9w, I-10w)
+    // of the variable-h loop; set by its force model (physics/ForceModelVariableHFactory.h) from
+    // IntegralBoundary::gradGamma(); null: the symmetric form of eq. I-9.
+    const Vec<D>* gradGamma = nullptr;
+    // and the largest sub-lattice a coarse wall particle is split into for a refined particle's
+    // wall-lattice sum (physics/IntegralWallLatticeDefect.h; 1: the wall lattice as it is)
+    int wallLatticeSub = 2;
+    // and whether a refined particle blends the plain and the split wall sums by the share of
+    // refined fluid between it and the wall (false: the split sum alone)
+    bool wallLatticeBlend = true;
 };
 
 } // namespace sph

@@ -40,6 +40,8 @@
 #include "boundary/LustFictitiousVariableH.h"
 #include "physics/ArtificialViscosity.h"
 #include "physics/DensityDiffusion.h"
+#include "physics/IntegralPressureForm.h"
+#include "physics/IntegralWallLatticeDefect.h"
 #include "physics/ForceEvaluation.h"
 #include "physics/LaminarViscosity.h"
 
@@ -200,7 +202,13 @@ void prepareVariableHScales(const ParticleSet<D>& P, const CellGrid<D>& grid, Re
 //   pressure    a = -(p_i/rho_i^2 F_i + p_j/rho_j^2 F_j) x_ij  (antisymmetric; Price 2012's
 //               variable-h form without grad-h terms), i gains m_j a, j loses m_i a
 // viscosity and diffusion as above; at the finish (acc_i + S_i)/gamma_i + g and
-// (drho_i - rho_i T_i)/gamma_i. With uniform h and m: the uniform INTEGRAL loop (round-off).
+// (drho_i - rho_i T_i)/gamma_i, with, inside the brackets, the wall-lattice corrections of eqs.
+// I-9w and I-10w at h_i when wall->gradGamma is set (the force model sets it: the uniform loop's
+// default form): d_i = G^w_i(h_i) + grad gamma_i, G^w_i(h_i) the wall particles' sum of
+// V_j grad W(x_ij, h_i), for a refined particle blended between the coarse wall particles as they
+// are and split into its sub-lattice by the share of refined fluid towards the wall
+// (physics/IntegralWallLatticeDefect.h; docs/formulation.md "I-9w and I-10w at h_i"). With uniform
+// h and m: the uniform INTEGRAL loop with its default form (round-off).
 template <int D, class Kernel, class Viscosity, class Diffusion, class Walls = DbcWalls>
 void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, const Viscosity& visc,
                              const Diffusion& diffusion, const VariableHScales& sc, ForceResult<D>& out,
@@ -247,6 +255,17 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
     const CellGrid<D>& grid = in.grid;
     constexpr int kMaxRanges = 64;
     if (grid.maxForwardRanges() > kMaxRanges) throw std::logic_error("evaluateForcesVariableH: too many cells per search radius");
+    // INTEGRAL: the wall particles' volume (sphPreProcess gives them all rho0 dp^D), for the blend
+    // of the wall-lattice sum (physics/IntegralWallLatticeDefect.h); 0: no blend
+    [[maybe_unused]] Real volWall = 0;
+    if constexpr (integralWalls) {
+        if (wall->gradGamma && wall->wallLatticeBlend)
+            for (std::size_t k = 0; k < n; ++k)
+                if (type[k] != fluid) {
+                    volWall = m[k] / rho[k];
+                    break;
+                }
+    }
     const std::uint32_t* cellStart = grid.cellStart().data();
     const CellStrips<D> stripSet(grid);
     const Real selfR2 = Real(1e-18) * support0 * support0;
@@ -376,8 +395,26 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
             Vec<D> a = acc[i];
             if constexpr (integralWalls) {   // renormalised by gamma_i with the surface terms at h_i
                 const Real invGamma = 1 / wall->gamma[i];
-                a = (a + wall->surfaceAcc[i]) * invGamma;
-                drho[i] = (drho[i] - rho[i] * wall->surfaceDiv[i]) * invGamma;
+                a = a + wall->surfaceAcc[i];
+                Real dr = drho[i];
+                // eqs. I-9w, I-10w at h_i (physics/IntegralWallLatticeDefect.h): the wall lattice's
+                // defect d_i = G^w_i(h_i) + grad gamma_i(h_i), guarded by w_i, removed for the
+                // particle's own pressure (p_i > 0) and velocity, as the uniform loop does
+                if (wall->gradGamma) {
+                    const Vec<D> gg = wall->gradGamma[i];
+                    if (norm2(gg) > 0) {
+                        const Vec<D> gw = wallLatticeGradientAtH<D>(grid, x, m, rho, type, kernel, x[i], s[i], sF[i],
+                                                                    sup2[i], m[i] / rho[i], wall->wallLatticeSub,
+                                                                    gg * (-1 / std::sqrt(norm2(gg))), volWall);
+                        const Vec<D> d = gw + gg;
+                        const Real w = IntegralWallLatticePressure::weight(norm2(d), norm2(gg));
+                        const Real pr2i = p[i] / (rho[i] * rho[i]);
+                        a -= d * (w * 2 * rho[i] * std::max(pr2i, Real(0)));
+                        dr += w * rho[i] * dot(v[i], d);
+                    }
+                }
+                a = a * invGamma;
+                drho[i] = (dr - rho[i] * wall->surfaceDiv[i]) * invGamma;
             }
             if constexpr (lustWalls) {
                 // kernel, viscosity and eta^2 at h_i (the uniform loop's prm.eta2 when h_i = h0)

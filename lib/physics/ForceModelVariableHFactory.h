@@ -24,7 +24,8 @@ public:
     }
     void evaluate(const ForceInput<D>& in, ForceResult<D>& out) const override {
         if constexpr (std::is_same_v<Walls, IntegralWalls>) {
-            const IntegralInput<D>& w = integral_->update(in.particles, in.p, in.grid, in.prm);
+            IntegralInput<D> w = integral_->update(in.particles, in.p, in.grid, in.prm);
+            w.gradGamma = integral_->gradGamma().data();   // the wall-lattice form (eqs. I-9w, I-10w)
             prepareVariableHScales<D>(in.particles, in.grid, in.prm.h, kernel_.support(), scales_);
             evaluateForcesVariableH<D, Kernel<D>, Viscosity, Diffusion, Walls>(in, kernel_, visc_, diff_, scales_, out, &w);
         } else {

@@ -751,9 +751,15 @@ add_test(NAME threads_identical_VR_integral COMMAND ${S}/threads.sh ${W}/threads
 set_tests_properties(threads_identical_VR_integral PROPERTIES LABELS integration ENVIRONMENT "${ENV_VARS}")
 # The same case for 2 s (about 25 s of one core) with the forces functions: fluid inside the tank,
 # mass through the splits, runtime and offline forces identical (functions/ForcesIntegral.cpp: the
-# wall pressure with each particle's own h). The tank forces against the weight are the issue's
-# 2 % and are `target` only: measured at 2 s, the whole tank carries 13.7 % less than the weight
-# and the left wall 8.3 % less than the hydrostatic thrust, with the column ringing (see below).
+# wall pressure with each particle's own h). The column rings (INTEGRAL at h/dp 1.3, any
+# resolution): the tank's vertical force over 1-2 s averages the weight (meanTankForce, within
+# 2 %: measured 0.67 %; the uniform INTEGRAL run of the case 1.38 %) and its rms deviation is
+# 4.39 % of the weight with the wall-lattice terms at h_i (eqs. I-9w, I-10w, the default blend;
+# 11.15 % with the symmetric form before them, 3.70 % for the uniform INTEGRAL run): bound 8 %,
+# about twice the uniform run's ringing (the symmetric form fails it). The row at 2 s against
+# the weight is the issue's 2 % and `target` only: 5.48 % short (13.7 % with the symmetric form),
+# the phase of the ringing; the left wall +8.8 % at 2 s (-8.3 % before), +3.8 % on average over
+# 1-2 s (docs/boundary-conditions.md "INTEGRAL with variable resolution").
 add_test(NAME refinement_integralWalls2D COMMAND ${S}/tankForces.sh --run ${W}/refinement_integralWalls2D
   ${T}/stillWater/stillWater2D system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05
   system/controlDict:endTime=2 system/controlDict:writeInterval=0.5 system/refinementDict:enabled=true
@@ -768,18 +774,22 @@ sph_case_check(refinement_integralWalls2D_mass refinement_integralWalls2D physic
   $<TARGET_FILE:sphCheck> massVR ${W}/refinement_integralWalls2D)
 sph_case_check(refinement_integralWalls2D_offlineMatch refinement_integralWalls2D physics
   ${S}/tankForces.sh --offlineMatch ${W}/refinement_integralWalls2D -noZero)
+sph_case_check(refinement_integralWalls2D_meanTankForce refinement_integralWalls2D physics
+  ${S}/meanForces.sh ${W}/refinement_integralWalls2D 1 2 tank 0.08)
 sph_case_check(target_refinement_integralWalls2D_tankForce refinement_integralWalls2D target
   ${S}/tankForces.sh --runtime ${W}/refinement_integralWalls2D 2 tank floor left)
 # physics: stillWater2D VR1 (refined right part, 0.15 m off the walls) at dp 0.05 for 5 s with
 # INTEGRAL walls (about 50 s of one core): mass to 1e-12 through the splits, fluid inside the
 # tank, and the pressure on the coarse line (x = 0.5) and the mixed line (x = 1.5). At this
 # h/dp (1.3) INTEGRAL rings in the column for any resolution: the uniform INTEGRAL run of the same
-# case (no refinementDict, symmetric pressure form) is 49 % off hydrostatic at 1 s and
-# 12.1 / 10.1 / 8.5 / 9.8 % (x = 1.5) at 2 / 3 / 4 / 5 s (worst from 2 s on, both lines: 12.3 %);
-# this VR1 run 59 / 11 / 16 / 6 / 19 % at 1-5 s (x = 1.5) and 23.45 % on x = 0.5 at 5 s (VR1 +
-# DBC: 4.59 %, 3.36 %). The physics bound
-# is 2.5 x the uniform INTEGRAL run's worst error from 2 s on (12.3 % -> 30 %): a guard on the
-# ringing, not the issue's goal; the issue's 5 % is `target` (fails today).
+# case (no refinementDict, the default wall-lattice form, eqs. I-9w, I-10w) is 28.5 % off
+# hydrostatic at 1 s and 13.3 / 16.3 / 5.8 / 6.8 % (x = 1.5) at 2 / 3 / 4 / 5 s (worst from 2 s
+# on, both lines: 16.3 %); this VR1 run, with the same form at each particle's h, 30.9 / 6.7 /
+# 13.1 / 3.7 / 15.0 % at 1-5 s (x = 1.5) and 17.84 % on x = 0.5 at 5 s (worst from 2 s on:
+# 17.8 %, as the uniform run; with the symmetric form before: 59 / 11 / 16 / 6 / 19 % and 23.45 %;
+# VR1 + DBC: 4.59 %, 3.36 %). The physics bound is 1.5 x the uniform INTEGRAL run's worst error
+# from 2 s on (16.3 % -> 25 %; was 30 %): a guard on the ringing, not the issue's goal; the
+# issue's 5 % is `target` (fails: 15.0 % at 5 s).
 add_test(NAME physics_stillWater2D_VR1_integral COMMAND ${S}/runVariant.sh ${W}/physics_stillWater2D_VR1_integral
   ${T}/stillWater/stillWater2D VR1 system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05
   system/controlDict:writeInterval=1)
@@ -790,8 +800,8 @@ sph_case_check(physics_stillWater2D_VR1_integral_mass physics_stillWater2D_VR1_i
 sph_case_check(physics_stillWater2D_VR1_integral_inside physics_stillWater2D_VR1_integral physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D_VR1_integral 0 0 2 2)
 sph_case_check(physics_stillWater2D_VR1_integral_coarseLine physics_stillWater2D_VR1_integral physics
-  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 0.5 0.30 1)
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 0.5 0.25 1)
 sph_case_check(physics_stillWater2D_VR1_integral_mixedLine physics_stillWater2D_VR1_integral physics
-  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 1.5 0.30 1)
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 1.5 0.25 1)
 sph_case_check(target_stillWater2D_VR1_integral_mixedLine physics_stillWater2D_VR1_integral target
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 1.5 0.05 0.02)

@@ -1,25 +1,34 @@
 // The variable-h pair loop with INTEGRAL walls (ForceEvaluationVariableH.h with IntegralWalls;
 // the boundary pass at each particle's own h, boundary/IntegralBoundary.h and
 // IntegralKernelAtH.h; docs/boundary-conditions.md "INTEGRAL with variable resolution"):
-//   - uniform h and m: the uniform INTEGRAL loop (ForceEvaluationIntegral.h), 2-D and 3-D;
+//   - uniform h and m: the uniform INTEGRAL loop (ForceEvaluationIntegral.h) with its default,
+//     wall-lattice pressure form (eqs. I-9w, I-10w), 2-D and 3-D;
 //   - a scene scaled by 1/2 in every length (h0/2, dp/2, masses / 2^D, gravity x 2) through
 //     the own-h code path is the h0 scene through the uniform path, similar: every
 //     acceleration and density rate x 2 (dimensional analysis, below), 2-D and 3-D;
 //   - gamma at h_i next to a flat wall against an independent quadrature of the half-space
 //     value at h_i, 0.5 on the wall, 1/4 in a 2-D corner; grad gamma scales as 1/h_i;
 //   - gamma is exact on a new id (a split's daughter) and when h changed;
-//   - the pair terms conserve momentum between particles of different h.
+//   - the pair terms conserve momentum between particles of different h;
+//   - a refined lattice at rest in a tank whose walls hold the coarse lattice: eqs. I-9w, I-10w
+//     at h_i with the wall particles split into the refined sub-lattice balance it far better
+//     than the symmetric form (and the coarse wall lattice as it is, worse).
 #include "boundary/IntegralBoundary.h"
 #include "boundary/IntegralGamma.h"
 #include "boundary/IntegralKernelAtH.h"
+#include "core/Settings.h"
+#include "geometry/BoundaryElements.h"
 #include "kernels/WendlandC2.h"
+#include "physics/ForceEvaluationVariableH.h"
 #include "physics/ForceModelIntegral.h"
 #include "physics/ForceModelVariableH.h"
 #include "physics/TaitEquationOfState.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -59,7 +68,7 @@ struct Scene {
 };
 
 template <int D>
-Scene<D> corner(int n, int nz, Real dp, bool hydrostatic, Real scale, Real h) {
+Scene<D> corner(int n, int nz, Real dp, bool hydrostatic, Real scale, Real h, int wallLayers = 0) {
     Scene<D> c;
     const Real L = (n + 4) * dp;
     const Real H = nz * dp;
@@ -111,6 +120,25 @@ Scene<D> corner(int n, int nz, Real dp, bool hydrostatic, Real scale, Real h) {
                 const Real rho = hydrostatic ? eos.density(rho0 * g0 * (H - x[D - 1] / scale)) : rho0;
                 c.P.push_back(x, v, rho, rho * std::pow(sdp, D), h, ParticleType::fluid, id++);
             }
+    // wallLayers > 0: the fluid's lattice continued behind the walls (as sphPreProcess fills
+    // them, geometry/InitialParticles.h): the lattice points within wallLayers dp behind the floor
+    // and the wall(s), over the elements' extent, besides the row above (x_{D-1} = -dp/2 under the
+    // fluid), so that the wall-lattice form (eqs. I-9w, I-10w) acts next to the walls
+    if (wallLayers > 0) {
+        const int ext = n + 4, yLo = D == 3 ? -wallLayers : 0, yHi = D == 3 ? ext : 1;
+        for (int b = -wallLayers; b < nz + 4; ++b)
+            for (int y = yLo; y < yHi; ++y)
+                for (int a = -wallLayers; a < ext; ++a) {
+                    const bool behind = a < 0 || b < 0 || (D == 3 && y < 0);
+                    if (!behind) continue;
+                    if (b == -1 && a >= 0 && a < n && (D == 2 || y == 0)) continue;   // the existing row
+                    Vec<D> x;
+                    x[0] = (a + 0.5) * sdp;
+                    if constexpr (D == 3) x[1] = (y + 0.5) * sdp;
+                    x[D - 1] = (b + 0.5) * sdp;
+                    c.P.push_back(x, Vec<D>::zero(), rho0, rho0 * std::pow(sdp, D), h, ParticleType::wall, id++);
+                }
+    }
     return c;
 }
 
@@ -161,8 +189,13 @@ Real maxAbs(const std::vector<Real>& v) {
 }
 
 // Uniform h and m: the variable-h loop with INTEGRAL walls must give the uniform INTEGRAL loop's
-// derivatives, with the symmetric pressure form of eq. I-9 (IntegralPressureForm::symmetric,
-// physics/IntegralPressureForm.h: the form the variable-h loop takes). The boundary passes are the same code on the same input (every particle at h0:
+// derivatives with its default pressure form, the wall-lattice form of eqs. I-9w, I-10w
+// (physics/IntegralPressureForm.h; the variable-h loop takes it at h_i,
+// physics/IntegralWallLatticeDefect.h), on a corner whose walls hold the fluid lattice continued
+// (3 layers: R = 3 dp at h/dp 1.5), so that the correction acts: the uniform loop's two forms
+// differ there by more than 1 % of the largest density rate and, with p > 0, of the largest
+// acceleration (checked, not vacuous). The
+// boundary passes are the same code on the same input (every particle at h0:
 // the pass's uniform path), so gamma is equal to the bit; the pair terms differ only in the
 // order of floating-point operations (F_i p_i/rho_i^2 + F_j p_j/rho_j^2 for (p_i/rho_i^2 +
 // p_j/rho_j^2) F, eta^2 from h_ij): 1e-12 of the largest term, as VariableHLust.UniformScene*
@@ -179,20 +212,32 @@ void checkUniformAgreement(ViscosityType vt, DensityDiffusionType dd) {
     v.type = vt;
     v.alpha = prm.alpha;
     v.nu = prm.nu;
-    Scene<D> c = D == 2 ? corner<D>(16, 12, dp, dd == DensityDiffusionType::none, 1, prm.h)
-                        : corner<D>(7, 6, dp, dd == DensityDiffusionType::none, 1, prm.h);
-    Scene<D> c2 = c;
-    IntegralBoundary<D> bu(c.e, c.lo, c.hi), bv(c.e, c.lo, c.hi);
+    const bool hydro = dd == DensityDiffusionType::none;
+    Scene<D> c = D == 2 ? corner<D>(16, 12, dp, hydro, 1, prm.h, 3) : corner<D>(7, 6, dp, hydro, 1, prm.h, 3);
+    Scene<D> c2 = c, c3 = c;
+    IntegralBoundary<D> bu(c.e, c.lo, c.hi), bv(c.e, c.lo, c.hi), bs(c.e, c.lo, c.hi);
     bu.setSafetyDistance(0.25 * dp);
     bv.setSafetyDistance(0.25 * dp);
-    auto uniform = makeIntegralForceModel<D>(sch, v, prm, &bu, IntegralPressureForm::symmetric);
+    bs.setSafetyDistance(0.25 * dp);
+    auto uniform = makeIntegralForceModel<D>(sch, v, prm, &bu);   // the default: wall lattice
+    auto symmetric = makeIntegralForceModel<D>(sch, v, prm, &bs, IntegralPressureForm::symmetric);
     auto variable = makeVariableHIntegralForceModel<D>(sch, v, prm, &bv);
     ASSERT_NE(variable->name().find("INTEGRAL walls"), std::string::npos) << variable->name();
     ASSERT_NE(variable->name().find("variable h"), std::string::npos) << variable->name();
     const Derivatives2 du = evaluate<D>(*uniform, bu, c, prm);
     const Derivatives2 dv = evaluate<D>(*variable, bv, c2, prm);
+    const Derivatives2 ds = evaluate<D>(*symmetric, bs, c3, prm);
     const Real aScale = maxAbs(du.a), dScale = maxAbs(du.drho);
     ASSERT_GT(dScale, 0);
+    {   // the wall-lattice correction acts in this scene (else the comparison says nothing about
+        // it): in the continuity equation always (random velocities), in the momentum equation
+        // where p > 0 (the hydrostatic scene; with density diffusion the scene is at rho0, p = 0)
+        Real diffA = 0, diffD = 0;
+        for (std::size_t k = 0; k < du.a.size(); ++k) diffA = std::max(diffA, std::fabs(du.a[k] - ds.a[k]));
+        for (std::size_t k = 0; k < du.drho.size(); ++k) diffD = std::max(diffD, std::fabs(du.drho[k] - ds.drho[k]));
+        EXPECT_GT(diffD, 0.01 * dScale);
+        if (hydro) EXPECT_GT(diffA, 0.01 * aScale);
+    }
     EXPECT_GT(bu.nearWallCount(), D == 2 ? 40u : 100u);   // the rows and columns next to the walls (not vacuous)
     for (std::size_t k = 0; k < du.a.size(); ++k) EXPECT_LT(std::fabs(du.a[k] - dv.a[k]), 1e-12 * aScale) << k;
     for (std::size_t i = 0; i < du.drho.size(); ++i) {
@@ -216,7 +261,9 @@ void checkUniformAgreement(ViscosityType vt, DensityDiffusionType dd) {
 // and sound speeds every term of I-9 and I-10 has the dimension 1/length (m_j grad W ~ L^-1,
 // grad gamma ~ L^-1, the artificial viscosity's h mu / (r^2 + eta^2) terms ~ L^-1, the
 // safeguard c0^2/dp_i), so accelerations and density rates are exactly twice the h0 scene's and
-// gamma is the same. Not so for laminar viscosity (nu fixed: L^-2), hence artificial viscosity.
+// gamma is the same; so does the wall-lattice correction (V_j grad W(x_ij, h_i) ~ L^-1, on the
+// corner's walls filled with the lattice continued, as in checkUniformAgreement). Not so for
+// laminar viscosity (nu fixed: L^-2), hence artificial viscosity.
 // Tolerance: the same 1e-12 of the largest term (round-off of the scaled moments and distances).
 template <int D>
 void checkSimilarScene(DensityDiffusionType dd) {
@@ -231,8 +278,8 @@ void checkSimilarScene(DensityDiffusionType dd) {
     v.type = ViscosityType::artificial;
     v.alpha = prm.alpha;
     const bool hydro = dd == DensityDiffusionType::none;
-    Scene<D> a = D == 2 ? corner<D>(16, 12, dp, hydro, 1, prm.h) : corner<D>(7, 6, dp, hydro, 1, prm.h);
-    Scene<D> b = D == 2 ? corner<D>(16, 12, dp, hydro, 0.5, 0.5 * prm.h) : corner<D>(7, 6, dp, hydro, 0.5, 0.5 * prm.h);
+    Scene<D> a = D == 2 ? corner<D>(16, 12, dp, hydro, 1, prm.h, 3) : corner<D>(7, 6, dp, hydro, 1, prm.h, 3);
+    Scene<D> b = D == 2 ? corner<D>(16, 12, dp, hydro, 0.5, 0.5 * prm.h, 3) : corner<D>(7, 6, dp, hydro, 0.5, 0.5 * prm.h, 3);
     // one particle of each scene inside the safeguard distance dp/4 (dp/8 in b) of the floor, at
     // rho0 with the mass rho0 dp_i^D, so that its own spacing (m_i/rho0)^(1/D) is dp_i exactly
     const std::size_t probe = D == 2 ? 16 + 5 : 7 + 3;   // first fluid row (after the wall row)
@@ -244,7 +291,7 @@ void checkSimilarScene(DensityDiffusionType dd) {
     IntegralBoundary<D> ba(a.e, a.lo, a.hi), bb(b.e, b.lo, b.hi);
     ba.setSafetyDistance(0.25 * dp);
     bb.setSafetyDistance(0.25 * dp);   // dp/4 of the reference: b's particles use their own dp_i/4
-    auto uniform = makeIntegralForceModel<D>(sch, v, prm, &ba, IntegralPressureForm::symmetric);
+    auto uniform = makeIntegralForceModel<D>(sch, v, prm, &ba);   // the default: wall lattice
     auto variable = makeVariableHIntegralForceModel<D>(sch, v, prmHalf, &bb);
     const Derivatives2 da = evaluate<D>(*uniform, ba, a, prm);
     const Derivatives2 db = evaluate<D>(*variable, bb, b, prmHalf);
@@ -543,4 +590,234 @@ TEST(VariableHIntegral, TwoResolutionBlockConservesMomentum) {
     }
     ASSERT_GT(scale, 0);
     EXPECT_LT(norm(sum), 1e-12 * scale);
+}
+
+// ---- The wall-lattice form (eqs. I-9w, I-10w) for refined particles at a wall. A 2-D tank (3-D below)
+// (floor and side walls as boundary elements, open top; L = H = 0.4 m) filled at rest with a
+// hydrostatic lattice: the coarse one (dp 0.05, h0 = 1.3 dp: stillWater2D's), or the refined one
+// of level 1 that the square splitting stencil makes from it (spacing dp/2, masses / 4,
+// h = 0.9 h0), with the walls holding the COARSE lattice continued (3 layers behind each wall:
+// R = 2.6 dp), as sphPreProcess fills them. One evaluation of the variable-h INTEGRAL loop: the
+// mean vertical acceleration of each row over g (0: in balance; worst below H - 2h, the free
+// surface's rows left out as in the case tests) and the mean acceleration towards the nearer side
+// wall of the particles within 2h of it, with the symmetric form (IntegralInput::gradGamma null),
+// the wall-lattice form on the coarse wall lattice as it is (wallLatticeSub 1), with each wall
+// particle taken as its 2 x 2 sub-lattice (wallLatticeSub 2, wallLatticeBlend false: the refined
+// lattice continued into the wall), and the default, the two blended by the share of refined
+// fluid between the particle and the wall (physics/IntegralWallLatticeDefect.h).
+namespace {
+
+struct TankBalance {
+    Real worstAz = 0, worstSide = 0;   // over g
+    Real floorDefect = 0;   // first row, farther than 2h from the side walls: max |G^w + grad gamma| / |grad gamma|
+    int corrected = 0;      // particles with the correction's full weight (|G^w + grad gamma| <= kFull |grad gamma|)
+    Real firstRefinedAz = 0;   // the mean a_z/g of the first row of the refined lattice
+};
+
+enum class TankForm { symmetric, coarseWalls, subLattice, blend };
+
+// D = 2: L = H = 0.4 m, dp 0.05; D = 3: a 0.2 x 0.2 box, H = 0.12 m, dp 0.02. The sideways acceleration is along x, towards the nearer x wall.
+// held: the refined tank with its first row held coarse, as sphFoam's wall clearance at
+// splitting holds it (docs/variable-resolution.md, "Wall clearance"): one coarse row at dp/2, the
+// refined lattice from dp up (its rows at dp + (k + 1/2) dp/2); the held row's mean a_z/g counts
+// as one more row.
+template <int D>
+TankBalance refinedTank(bool refined, TankForm form, bool held = false) {
+    const Real dp = D == 2 ? 0.05 : 0.02, L = D == 2 ? 0.4 : 0.2, H = D == 2 ? 0.4 : 0.12, top = 1.5 * H, g = 9.81;
+    const Real h0 = 1.3 * dp;
+    const Real c0 = 10 * std::sqrt(g * H);
+    auto prm = params<D>(dp, 1.3, c0);
+    prm.alpha = 0.01;
+    const TaitEquationOfState eos{prm.rho0, prm.gamma, prm.B, prm.c0};
+    BoundaryElementSet<D> e;
+    Vec<D> boxMax;
+    for (int k = 0; k < D; ++k) boxMax[k] = L;
+    boxMax[D - 1] = top;
+    geometry::appendBoxTankElements<D>("tank", Vec<D>::zero(), boxMax, D == 2 ? faceYMax : faceZMax, dp, e);
+    ParticleSet<D> P;
+    std::int64_t id = 0;
+    const Real dpf = refined ? dp / 2 : dp, hf = refined ? Real(0.9) * h0 : h0;
+    held = held && refined;
+    const Real z0 = held ? dp : 0;   // the refined lattice's floor
+    const int nf = int(std::lround(L / dpf)), nfz = int(std::lround((H - z0) / dpf));
+    const int nfy = D == 3 ? nf : 1;
+    for (int b = 0; b < nfz; ++b)
+        for (int c = 0; c < nfy; ++c)
+            for (int a = 0; a < nf; ++a) {
+                Vec<D> x;
+                x[0] = (a + 0.5) * dpf;
+                if constexpr (D == 3) x[1] = (c + 0.5) * dpf;
+                x[D - 1] = z0 + (b + 0.5) * dpf;
+                const Real rho = eos.density(rho0 * g * (H - x[D - 1]));
+                P.push_back(x, Vec<D>::zero(), rho, rho * std::pow(dpf, D), hf, ParticleType::fluid, id++, refined ? 1 : 0);
+            }
+    if (held) {   // the coarse first row
+        const int nc = int(std::lround(L / dp)), ncy = D == 3 ? nc : 1;
+        for (int c = 0; c < ncy; ++c)
+            for (int a = 0; a < nc; ++a) {
+                Vec<D> x;
+                x[0] = (a + 0.5) * dp;
+                if constexpr (D == 3) x[1] = (c + 0.5) * dp;
+                x[D - 1] = 0.5 * dp;
+                const Real rho = eos.density(rho0 * g * (H - x[D - 1]));
+                P.push_back(x, Vec<D>::zero(), rho, rho * std::pow(dp, D), h0, ParticleType::fluid, id++, 0);
+            }
+    }
+    const int nL = 3, n = int(std::lround(L / dp)), nTop = int(std::lround(top / dp));
+    const int yLo = D == 3 ? -nL : 0, yHi = D == 3 ? n + nL : 1;
+    for (int b = -nL; b < nTop; ++b)
+        for (int c = yLo; c < yHi; ++c)
+            for (int a = -nL; a < n + nL; ++a) {
+                const bool inY = D == 2 || (c >= 0 && c < n);
+                if (b >= 0 && a >= 0 && a < n && inY) continue;   // inside the tank
+                Vec<D> x;
+                x[0] = (a + 0.5) * dp;
+                if constexpr (D == 3) x[1] = (c + 0.5) * dp;
+                x[D - 1] = (b + 0.5) * dp;
+                P.push_back(x, Vec<D>::zero(), rho0, rho0 * std::pow(dp, D), h0, ParticleType::wall, id++);
+            }
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) lo[k] = -0.75 * L, hi[k] = 1.75 * L;
+    hi[D - 1] = top + 0.75 * L;
+    const WendlandC2<D> K(h0);
+    IntegralBoundary<D> boundary(e, lo, hi);
+    boundary.setSafetyDistance(dp / 4);
+    boundary.setKernel(integralKernel(K));
+    CellGrid<D> grid;
+    grid.setup(lo, hi, K.support() * Real(1.05), 2);
+    sortByCell(P, grid);
+    std::vector<Real> p(P.size()), cs(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) p[i] = eos.pressure(P.rho[i]), cs[i] = eos.soundSpeed(P.rho[i]);
+    IntegralInput<D> w = boundary.update(P, p, grid, prm);
+    if (form != TankForm::symmetric) {
+        w.gradGamma = boundary.gradGamma().data();
+        w.wallLatticeSub = form == TankForm::coarseWalls ? 1 : 2;
+        w.wallLatticeBlend = form == TankForm::blend;
+    }
+    VariableHScales sc;
+    prepareVariableHScales<D>(P, grid, prm.h, K.support(), sc);
+    ForceResult<D> out;
+    const ForceInput<D> in{P, p, cs, grid, prm, nullptr};
+    evaluateForcesVariableH<D, WendlandC2<D>, ArtificialViscosity, NoDensityDiffusion, IntegralWalls>(
+        in, K, ArtificialViscosity{prm.alpha, prm.h}, NoDensityDiffusion{}, sc, out, &w);
+
+    TankBalance r;
+    const Real band = 2 * hf;
+    // rows of the fluid lattice (held: row 0 is the coarse row, the refined rows follow)
+    const int rows = nfz + (held ? 1 : 0);
+    std::vector<Real> az(rows, 0), side(rows, 0);
+    std::vector<int> cnt(rows, 0), cntS(rows, 0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.type[i] != std::uint8_t(ParticleType::fluid)) continue;
+        const Vec<D> x = P.x[i];
+        const int row = held ? (P.level[i] == 0 ? 0 : std::clamp(int((x[D - 1] - z0) / dpf), 0, nfz - 1) + 1)
+                             : std::clamp(int(x[D - 1] / dpf), 0, rows - 1);
+        az[row] += out.acc[i][D - 1] / g;
+        ++cnt[row];
+        const Real dx = std::min(x[0], L - x[0]);
+        if (dx < band) {
+            side[row] += out.acc[i][0] * (x[0] < L / 2 ? -1 : 1) / g;
+            ++cntS[row];
+        }
+        const Vec<D> gg = boundary.gradGamma()[i];
+        if (norm(gg) > 0) {
+            const Vec<D> gw = wallLatticeGradientAtH<D>(grid, P.x.data(), P.mass.data(), P.rho.data(), P.type.data(), K, x,
+                                                        sc.s[i], sc.sF[i], sc.sup2[i], P.mass[i] / P.rho[i],
+                                                        form == TankForm::subLattice ? 2 : 1);
+            const Real rel = norm(gw + gg) / norm(gg);
+            bool farFromSides = dx >= band;
+            if constexpr (D == 3) farFromSides = farFromSides && std::min(x[1], L - x[1]) >= band;
+            if (row == 0 && farFromSides) r.floorDefect = std::max(r.floorDefect, rel);
+            r.corrected += rel <= IntegralWallLatticePressure::kFull;
+        }
+    }
+    std::printf("tank %d-D, %s fluid, %s:\n   row   a_z/g     a_side/g\n", D,
+                held ? "refined (level 1) over a held coarse row" : refined ? "refined (level 1)" : "coarse",
+                form == TankForm::symmetric ? "symmetric" : form == TankForm::coarseWalls ? "wall lattice, coarse walls"
+                : form == TankForm::subLattice ? "wall lattice, sub-lattice walls" : "wall lattice, blend (default)");
+    for (int k = 0; k < rows; ++k) {
+        az[k] /= cnt[k];
+        if (cntS[k]) side[k] /= cntS[k];
+        const Real zk = held ? (k == 0 ? Real(0.5) * dp : z0 + (k - Real(0.5)) * dpf) : (k + Real(0.5)) * dpf;
+        if (k == (held ? 1 : 0)) r.firstRefinedAz = az[k];
+        if (zk + Real(0.5) * dpf < H - 2 * hf) {
+            r.worstAz = std::max(r.worstAz, std::fabs(az[k]));
+            r.worstSide = std::max(r.worstSide, std::fabs(side[k]));
+        }
+        std::printf("  %5.3f %+8.4f %+8.4f\n", double(zk), double(az[k]), double(side[k]));
+    }
+    std::printf("  worst below H - 2h: |a_z|/g %.4f, |a_side|/g %.4f; first row |G^w + grad gamma|/|grad gamma| %.4f; w = 1 for %d\n",
+                double(r.worstAz), double(r.worstSide), double(r.floorDefect), r.corrected);
+    return r;
+}
+
+} // namespace
+
+// Measured (worst row |a_z|/g below H - 2h, worst |a_side|/g; the first row's |G^w + grad gamma| /
+// |grad gamma|):
+//   coarse fluid   symmetric 0.358 / 0.052, wall lattice 0.122 / 0.050 (defect 0.025; the
+//                  second row is only partly corrected: its defect is past kFull at h/dp 1.3)
+//   refined fluid  symmetric 0.329 / 0.058; wall lattice on the coarse wall lattice 0.801 / 0.098
+//                  (defect 0.077: worse than no correction; the coarse lattice at h_i = 1.17 dp is
+//                  no continuation of the refined one); on the 2 x 2 sub-lattice 0.017 / 0.018
+//                  (defect 0.021).
+// Bounds: the symmetric form shows the defect times the absolute pressure on the refined lattice
+// too (above 0.25 g); the default form (sub-lattice) must bring the refined lattice's worst row
+// below 0.05 g (the refined lattice's first-moment error of the hydrostatic variation, 0.005 g in
+// its interior rows, at the first row: 3x the measured 0.017) and below a fifth of the symmetric
+// form's, sideways below the symmetric form's; the coarse wall lattice taken as it is must be
+// worse than the symmetric form (why the sub-lattice: if it were not, the plain sum would do).
+// The coarse fluid's rows through the same path: the wall-lattice form below the symmetric one.
+// Over a held coarse row (sphFoam's wall clearance; worst row, the held one; the first refined
+// row): symmetric 0.453 / +0.226, coarse wall lattice 0.167 / -0.073, sub-lattice 0.167 / +0.132,
+// blend (the default) 0.167 / +0.0005; on the refined lattice down to the wall the blend is the
+// sub-lattice (f = 1: no coarse fluid towards the wall). Bounds: the blend's first refined row
+// within 0.02 g (the interior rows' first-moment error is 0.005 g; 40x below either sum alone),
+// each sum alone above 0.05 g there (why the blend), the worst row below half the symmetric form's.
+TEST(VariableHIntegral, WallLatticeFormOnARefinedLatticeAtAWall) {
+    const TankBalance cSym = refinedTank<2>(false, TankForm::symmetric), cWl = refinedTank<2>(false, TankForm::subLattice);
+    const TankBalance rSym = refinedTank<2>(true, TankForm::symmetric), rCoarse = refinedTank<2>(true, TankForm::coarseWalls),
+                      rSub = refinedTank<2>(true, TankForm::subLattice);
+    EXPECT_LT(cWl.worstAz, cSym.worstAz);
+    EXPECT_GT(rSym.worstAz, 0.25);
+    EXPECT_LT(rSub.worstAz, 0.05);
+    EXPECT_LT(rSub.worstAz, 0.2 * rSym.worstAz);
+    EXPECT_LT(rSub.worstSide, rSym.worstSide);
+    EXPECT_GT(rCoarse.worstAz, rSym.worstAz);
+    EXPECT_LT(rSub.floorDefect, IntegralWallLatticePressure::kFull);   // the floor row fully corrected
+    EXPECT_GT(rSub.corrected, rCoarse.corrected);
+    // the default, the blend: the sub-lattice's balance on the refined lattice down to the wall,
+    // and over a held coarse row a refined first row better balanced than with either sum alone
+    const TankBalance rBlend = refinedTank<2>(true, TankForm::blend);
+    EXPECT_NEAR(rBlend.worstAz, rSub.worstAz, 1e-12);
+    const TankBalance hSym = refinedTank<2>(true, TankForm::symmetric, true),
+                      hCoarse = refinedTank<2>(true, TankForm::coarseWalls, true),
+                      hSub = refinedTank<2>(true, TankForm::subLattice, true),
+                      hBlend = refinedTank<2>(true, TankForm::blend, true);
+    EXPECT_LT(hBlend.worstAz, 0.5 * hSym.worstAz);
+    EXPECT_LT(std::fabs(hBlend.firstRefinedAz), 0.02);
+    EXPECT_GT(std::fabs(hCoarse.firstRefinedAz), 0.05);
+    EXPECT_GT(std::fabs(hSub.firstRefinedAz), 0.05);
+}
+
+// 3-D (the refined lattice of spacing dp/2 and h 0.9 h0 in a 0.2 x 0.2 box 0.12 m deep, dp 0.02,
+// h0/dp 1.3; 4800 refined or 600 coarse fluid particles; the ideal lattice: the cube stencil's
+// default eps puts daughters 0.338 dp off per axis, not dp/4). Measured: coarse symmetric 0.362 / 0.061, wall lattice
+// 0.141 / 0.049 (first-row defect 0.033); refined symmetric 0.275 / 0.040, coarse wall lattice as
+// it is 0.745 / 0.107 (defect 0.089), sub-lattice 0.0145 / 0.0033 (defect 0.022). The same bounds
+// as in 2-D.
+TEST(VariableHIntegral, WallLatticeFormOnARefinedLatticeAtAWall3D) {
+    const TankBalance cSym = refinedTank<3>(false, TankForm::symmetric), cWl = refinedTank<3>(false, TankForm::subLattice);
+    const TankBalance rSym = refinedTank<3>(true, TankForm::symmetric), rCoarse = refinedTank<3>(true, TankForm::coarseWalls),
+                      rSub = refinedTank<3>(true, TankForm::subLattice);
+    EXPECT_LT(cWl.worstAz, cSym.worstAz);
+    EXPECT_GT(rSym.worstAz, 0.25);
+    EXPECT_LT(rSub.worstAz, 0.05);
+    EXPECT_LT(rSub.worstAz, 0.2 * rSym.worstAz);
+    EXPECT_LT(rSub.worstSide, rSym.worstSide);
+    EXPECT_GT(rCoarse.worstAz, rSym.worstAz);
+    EXPECT_LT(rSub.floorDefect, IntegralWallLatticePressure::kFull);
+    EXPECT_GT(rSub.corrected, rCoarse.corrected);
+    const TankBalance rBlend = refinedTank<3>(true, TankForm::blend);
+    EXPECT_NEAR(rBlend.worstAz, rSub.worstAz, 1e-12);
 }
