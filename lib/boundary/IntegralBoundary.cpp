@@ -107,6 +107,7 @@ IntegralBoundary<D>::IntegralBoundary(BoundaryElementSet<D> elements, const Vec<
     edgeCache_.resize(1);
 #endif
     kernelAtH_.resize(edgeCache_.size());
+    candBuf_.resize(edgeCache_.size());
 }
 
 template <int D>
@@ -143,6 +144,22 @@ void IntegralBoundary<D>::buildElementGrid(Real hReach) {
     }
     egrid_.setup(lo, hi, R + rMax, 1);
     egrid_.sort(e_.centre, eOrder_);
+    slotCentre_.resize(eOrder_.size());
+    slotReach2_.resize(eOrder_.size());
+    for (std::size_t k = 0; k < eOrder_.size(); ++k) {
+        const std::uint32_t s = eOrder_[k];
+        slotCentre_[k] = e_.centre[s];
+        // the margin keeps the pre-filter a superset of the loop's own test against round-off
+        // (its R + radius from the particle's own h, at most R here)
+        slotReach2_[k] = (R + elemRadius_[s]) * (R + elemRadius_[s]) * (1 + Real(1e-9));
+    }
+    if constexpr (D == 3) {
+        gaussPoints_.resize(eOrder_.size());
+        for (std::size_t k = 0; k < eOrder_.size(); ++k) {
+            const auto& v = e_.vertices[eOrder_[k]];
+            gaussPoints_[k] = integral::triangleGaussPoints(v[0], v[1], v[2]);
+        }
+    }
 }
 
 template <int D>
@@ -185,22 +202,46 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         const std::uint32_t* cs = grid.cellStart().data();
         fluidStart_.resize(std::size_t(nc) + 1);
         fluidIdx_.resize(n);
+        fluidX_.resize(n);
         std::uint32_t m = 0;
         for (std::int64_t c = 0; c < nc; ++c) {
             fluidStart_[std::size_t(c)] = m;
             for (std::uint32_t j = cs[c]; j < cs[c + 1]; ++j)
-                if (P.type[j] == fluidType) fluidIdx_[m++] = j;
+                if (P.type[j] == fluidType) {
+                    if constexpr (D == 3) fluidX_[m] = P.x[j];
+                    fluidIdx_[m++] = j;
+                }
         }
         fluidStart_[std::size_t(nc)] = m;
     }
+    // the pre-filter buffers (element loop: a stencil row of slots; wall pressure: of fluid particles)
+    for (auto& c : candBuf_)
+        if (c.size() < std::max(eOrder_.size(), n)) c.resize(std::max(eOrder_.size(), n));
     pS_.assign(ne, 0);
     rhoS_.assign(ne, prm.rho0);
     const std::uint32_t* fStart = fluidStart_.data();
     const std::uint32_t* fIdx = fluidIdx_.data();
+    const Vec<D>* fX = fluidX_.data();
     const int kc = grid.cellsPerRadius();
     const int* nAxis = grid.cellsPerAxis();
+    // Pre-filter of each stencil row's fluid particles (branch-free, from the packed positions
+    // fluidX_): within the largest support of the fluid (h_max), with the margin of slotReach2_,
+    // a superset of the j the sum keeps by its own tests below, visited in the same order.
+    const Real hR2 = (hMax == K_.h ? R2 : K_.qR * K_.qR * hMax * hMax) * (1 + Real(1e-9));
+    // K_.W from the kernel's nonzero coefficients only: bit for bit K_.W, whose Horner sum over
+    // all kMaxCoef stays exactly 0 through the zero leading ones (q >= 0)
+    const int nWs = integral::polynomialCount(K_.w, K_.nPieces);
+    auto kernelW = [&](Real r) {
+        const Real q = r * K_.invH;
+        return q >= K_.qR ? Real(0) : integral::horner(K_.w[K_.piece(q)], nWs, q);
+    };
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t s = 0; s < ne; ++s) {
+#ifdef _OPENMP
+        std::uint32_t* cand = candBuf_[std::size_t(omp_get_thread_num())].data();
+#else
+        std::uint32_t* cand = candBuf_[0].data();
+#endif
         const Vec<D> xs = e_.centre[s];
         Real sw = 0, swp = 0;
         // the stencil rows of the cell of xs (as CellGrid::forEachNeighbourRange)
@@ -211,20 +252,29 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
             hi[a] = c + kc < nAxis[a] ? c + kc : nAxis[a] - 1;
         }
         auto row = [&](std::int64_t r) {
-            for (std::uint32_t q = fStart[r + lo[0]], qe = fStart[r + hi[0] + 1]; q < qe; ++q) {
-                const std::uint32_t j = fIdx[q];
+            const std::uint32_t qb = fStart[r + lo[0]], qe = fStart[r + hi[0] + 1];
+            std::uint32_t nCand = qe - qb;   // 2-D: few candidates, the test below alone is as fast
+            if constexpr (D == 3) {
+                nCand = 0;
+                for (std::uint32_t q = qb; q < qe; ++q) {
+                    cand[nCand] = q;
+                    nCand += norm2(xs - fX[q]) < hR2;
+                }
+            }
+            for (std::uint32_t c = 0; c < nCand; ++c) {
+                const std::uint32_t j = fIdx[D == 3 ? cand[c] : qb + c];
                 const Real r2 = norm2(xs - P.x[j]);
                 Real w;
                 if (!ownH[j]) {
                     if (r2 >= R2) continue;
-                    w = K_.W(std::sqrt(r2)) * P.mass[j] / P.rho[j];
+                    w = kernelW(std::sqrt(r2)) * P.mass[j] / P.rho[j];
                 } else {   // W(x_s - x_j, h_j) = s_j^D W(r s_j, h0), s_j = h0/h_j
                     const Real sj = K_.h / P.h[j];
                     const Real r = std::sqrt(r2) * sj;
                     if (r >= K_.R) continue;
                     Real sD = sj * sj;
                     if constexpr (D == 3) sD *= sj;
-                    w = sD * K_.W(r) * P.mass[j] / P.rho[j];
+                    w = sD * kernelW(r) * P.mass[j] / P.rho[j];
                 }
                 sw += w;
                 swp += w * (p[j] + P.rho[j] * dot(g, xs - P.x[j]));
@@ -233,13 +283,20 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         if constexpr (D == 2) {
             for (int y = lo[1]; y <= hi[1]; ++y) row(std::int64_t(y) * nAxis[0]);
         } else {
-            for (int z = lo[2]; z <= hi[2]; ++z)
+            for (int z = lo[2]; z <= hi[2]; ++z) {
+                // a plane of rows without fluid (its first row's start to its last row's end,
+                // cells numbered with x fastest) is skipped in two loads
+                const std::int64_t r0 = (std::int64_t(z) * nAxis[1] + lo[1]) * nAxis[0];
+                const std::int64_t r1 = (std::int64_t(z) * nAxis[1] + hi[1]) * nAxis[0];
+                if (fStart[r0 + lo[0]] == fStart[r1 + hi[0] + 1]) continue;
                 for (int y = lo[1]; y <= hi[1]; ++y) row((std::int64_t(z) * nAxis[1] + y) * nAxis[0]);
+            }
         }
         if (sw > 0) {
             const Real ps = std::max(Real(0), swp / sw);
             pS_[s] = ps;
-            rhoS_[s] = prm.rho0 * std::pow(ps * invB + 1, invGamma);
+            // ps = 0: rho0 exactly (pow(1, x) = 1), without the call
+            if (ps > 0) rhoS_[s] = prm.rho0 * std::pow(ps * invB + 1, invGamma);
         }
     }
 
@@ -286,6 +343,11 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
             tag = ++cache.next;
         }
         (void)cTag, (void)cW, (void)cC, (void)tag;
+#ifdef _OPENMP
+        std::uint32_t* cand = candBuf_[std::size_t(omp_get_thread_num())].data();   // the element loop's pre-filter
+#else
+        std::uint32_t* cand = candBuf_[0].data();
+#endif
         gamma_[i] = 1;
         div_[i] = 0;
         gradGamma_[i] = Vec<D>::zero();
@@ -335,7 +397,18 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         Real dNear = d0, aNear = Ki.R;
         Vec<D> nNear = Vec<D>::zero();
         egrid_.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t en) {
-            for (std::uint32_t k = b; k < en; ++k) {
+            // 3-D: the row's slots possibly within reach, in slot order (slotReach2_), then the
+            // loop's own test (2-D: few candidates, the test alone is as fast)
+            std::uint32_t nCand = en - b;
+            if constexpr (D == 3) {
+                nCand = 0;
+                for (std::uint32_t k = b; k < en; ++k) {
+                    cand[nCand] = k;
+                    nCand += norm2(xi - slotCentre_[k]) < slotReach2_[k];
+                }
+            }
+            for (std::uint32_t m = 0; m < nCand; ++m) {
+                const std::uint32_t k = D == 3 ? cand[m] : b + m;
                 const std::uint32_t s = eOrder_[k];
                 const Real reach2 = ownH[i] ? (Ki.R + elemRadius_[s]) * (Ki.R + elemRadius_[s]) : reach2_[s];
                 if (norm2(xi - e_.centre[s]) >= reach2) continue;   // no point of s within R
@@ -373,12 +446,13 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                 } else {
                     // Between anchors (grad gamma only), a small element not next to the
                     // particle: the 7-point rule (IntegralTriangleQuadrature.h: within 1e-4 of
-                    // the closed form, about a sixth of its cost). Else the closed form.
+                    // the closed form, about a sixth of its cost), on the slot's points computed
+                    // once (buildElementGrid). Else the closed form.
                     const Real rS = elemRadius_[s];
                     Real wInt = 0;
                     if (!exact && rS <= integral::gaussMaxRadiusOverH * Ki.h &&
                         norm2(xi - e_.centre[s]) >= gaussNear2 * rS * rS) {
-                        wInt = wIntegralTriangleGauss7(Ki, nW, xi, v[0], v[1], v[2], e_.area[s]);
+                        wInt = wIntegralTriangleGauss7Points(Ki, nW, xi, gaussPoints_[k], e_.area[s]);
                     } else {
                         // Edge by edge; an edge shared with a coplanar element already done for
                         // this particle is that element's value negated.

@@ -37,6 +37,7 @@
 // arithmetic of the uniform pass unchanged.
 
 #include "boundary/IntegralElements.h"
+#include "boundary/IntegralGaussPoints.h"
 #include "boundary/IntegralKernel.h"
 #include "boundary/IntegralTriangleClosedForm.h"
 #include "boundary/IntegralWalls.h"
@@ -115,6 +116,17 @@ private:
     std::vector<IntegralKernel<D>> kernelAtH_;   // per thread: the kernel at the particle's own h
     void buildElementGrid(Real hReach);
     std::vector<std::uint32_t> eOrder_;      // element index of each sorted slot
+    // 3-D: the 7-point rule's points of the element of each sorted slot (IntegralGaussPoints.h),
+    // in slot order: the element loop reads them in the order it visits the slots
+    std::vector<integral::TriangleGaussPoints> gaussPoints_;
+    // 3-D, per sorted slot: the element's centre and (R_grid + radius)^2 (1 + 1e-9), R_grid the support
+    // the grid reaches (>= every particle's own): a branch-free pre-filter of the slots of a
+    // stencil row into candBuf_ (per thread), a superset of those the element loop keeps (it
+    // applies its own test after, unchanged), so that the row's slots cost no mispredicted branch;
+    // the 3-D wall-pressure step pre-filters its rows of fluid particles (fluidX_) into the same buffers.
+    std::vector<Vec<D>> slotCentre_;
+    std::vector<Real> slotReach2_;
+    std::vector<std::vector<std::uint32_t>> candBuf_;
     // 3-D: edges shared by two coplanar elements (the other element traverses them the other
     // way): edgeId_[3 s + k] numbers edge k of element s (noEdge: not shared). An edge's
     // contribution is computed once per particle and negated for the second element
@@ -140,6 +152,7 @@ private:
 
     std::vector<Real> pS_, rhoS_;            // per element
     std::vector<std::uint32_t> fluidStart_, fluidIdx_;   // the fluid particles of each particle cell
+    std::vector<Vec<D>> fluidX_;             // 3-D: their positions, in the same order (the pre-filter's)
     std::vector<Real> gamma_, div_;          // per particle (current order)
     std::vector<Real> pOverRho2_, volume_;
     std::vector<Vec<D>> gradGamma_, acc_;

@@ -54,7 +54,8 @@ void addFace(std::vector<Tri>& out, int axis, Real side, int half, bool fromZero
 }
 
 // sum_s n_s int_s W dS (= grad gamma, eq. I-7) in closed form, and as the boundary pass takes it
-// between anchors (the rule where its limits allow). Returns the relative difference.
+// between anchors (the rule where its limits allow, on precomputed points). Returns the relative
+// difference.
 Real mixedAgainstClosed(const IntegralKernel<3>& K, const std::vector<Tri>& tris, const Vec3& x, Real& closedNorm,
                         int& gaussShare) {
     const auto cnt = integral::triangleCounts(K);
@@ -69,7 +70,9 @@ Real mixedAgainstClosed(const IntegralKernel<3>& K, const std::vector<Tri>& tris
         const bool useGauss = t.radius <= integral::gaussMaxRadiusOverH * K.h &&
                               norm(x - t.centre) >= integral::gaussMinDistanceOverRadius * t.radius;
         gauss += useGauss;
-        mixed += t.n * (useGauss ? wIntegralTriangleGauss7(K, nW, x, t.a, t.b, t.c, t.area) : wc);
+        // the rule as the boundary pass takes it: on the points computed once per element
+        mixed += t.n * (useGauss ? wIntegralTriangleGauss7Points(K, nW, x, integral::triangleGaussPoints(t.a, t.b, t.c), t.area)
+                                 : wc);
     }
     closedNorm = norm(closed);
     gaussShare = inReach ? 100 * gauss / inReach : 0;
@@ -167,4 +170,48 @@ TEST(IntegralTriangleQuadrature, LimitsKeepLargeAndNearElementsClosed) {
     const Real closed = wIntegralTriangleClosed(K, cnt, x, big.a, big.b, big.c, big.n);
     const Real gauss = wIntegralTriangleGauss7(K, integral::polynomialCount(K.w, K.nPieces), x, big.a, big.b, big.c, big.area);
     EXPECT_GT(std::fabs(gauss - closed) / closed, 1e-2);
+}
+
+// The rule on points computed once per element (IntegralGaussPoints.h, all lanes at once, as the
+// boundary pass takes it) against the rule computing its points per call: the same points, W and
+// sum, so they differ only by the rounding of the point coordinates, which the compiler may
+// contract differently in the two places. A coordinate of size L rounds to L 2^-53, moving q by
+// L 2^-53 / h and W by at most |W'| (< 2 W(0) / h in q units for the three kernels) times that:
+// with L = 2 m (the solver's tanks: triangles placed at 1-2 m here) and h = 0.026 about 1e-14
+// W(0) per point; the bound 1e-13 W(0) area is ten times that. Three kernels (the three
+// vectorised instantiations) and the lane-by-lane fallback (kernelW with all 12 coefficients),
+// random triangles of radius up to 0.6 h (the rule's limit) and particles anywhere within the
+// support of some point of the triangle.
+TEST(IntegralTriangleQuadrature, PrecomputedPointsMatchRule) {
+    const Real h = 0.026;
+    const IntegralKernel<3> ks[3] = {integralKernel(WendlandC2<3>(h)), integralKernel(CubicSpline<3>(h)),
+                                     integralKernel(QuinticSpline<3>(h))};
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Vec3 origin{1.62, 0.66, 1.2};
+    for (const auto& K : ks) {
+        const int nW = integral::polynomialCount(K.w, K.nPieces);
+        const Real w0 = K.W(0);
+        Real worst = 0, worstScalar = 0;
+        int nonzero = 0;
+        for (int k = 0; k < 4000; ++k) {
+            Vec3 v[3];
+            for (auto& p : v) p = origin + Vec3{u(rng), u(rng), u(rng)} * (Real(0.6) * h);
+            const Tri t = makeTri(v[0], v[1], v[2]);
+            if (!(t.area > 1e-4 * h * h)) continue;
+            const Vec3 x = t.centre + Vec3{u(rng), u(rng), u(rng)} * ((K.R + t.radius) / std::sqrt(Real(3)));
+            const integral::TriangleGaussPoints g = integral::triangleGaussPoints(t.a, t.b, t.c);
+            const Real ref = wIntegralTriangleGauss7(K, nW, x, t.a, t.b, t.c, t.area);
+            const Real pts = wIntegralTriangleGauss7Points(K, nW, x, g, t.area);
+            const Real scalar = integral::wIntegralGauss7PointsScalar<integral::kMaxCoef>(K, x, g, t.area);
+            nonzero += ref != 0;
+            worst = std::max(worst, std::fabs(pts - ref) / (w0 * t.area));
+            worstScalar = std::max(worstScalar, std::fabs(scalar - ref) / (w0 * t.area));
+        }
+        std::printf("%d-piece kernel: worst |difference| / (W(0) area) %.2e (vector), %.2e (lane by lane), %d of 4000 nonzero\n",
+                    K.nPieces, worst, worstScalar, nonzero);
+        EXPECT_GT(nonzero, 1000);   // the cases do test the kernel's support, not only zeros
+        EXPECT_LT(worst, 1e-13) << K.nPieces << " pieces";
+        EXPECT_LT(worstScalar, 1e-13) << K.nPieces << " pieces";
+    }
 }
