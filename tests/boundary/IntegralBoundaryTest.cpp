@@ -8,6 +8,7 @@
 #include "kernels/WendlandC2.h"
 #include "physics/ForceModelIntegral.h"
 #include "physics/TaitEquationOfState.h"
+#include "support/SortedScene.h"
 
 #include <gtest/gtest.h>
 
@@ -67,15 +68,9 @@ LatticeResult hydrostaticLattice(Real hOverDp, Real tolFactor) {
     const auto model = makeIntegralForceModel<2>(s, vs, prm, &boundary);
     CellGrid<2> grid;
     grid.setup(lo, hi, model->support() * Real(1.05), 2);
-    std::vector<std::uint32_t> perm;
-    grid.sort(P.x, perm);
-    ParticleSet<2> Q;
-    for (auto k : perm) Q.push_back(P.x[k], P.v[k], P.rho[k], P.mass[k], P.h[k], ParticleType::fluid, P.id[k]);
-    std::vector<Real> p(Q.size()), c(Q.size());
-    for (std::size_t i = 0; i < Q.size(); ++i) {
-        p[i] = eos.pressure(Q.rho[i]);
-        c[i] = eos.soundSpeed(Q.rho[i]);
-    }
+    const ParticleSet<2> Q = sph::testing::sortedByCell(grid, P, true);
+    std::vector<Real> p, c;
+    sph::testing::pressureAndSoundSpeed(Q, eos, p, c);
     ForceResult<2> out;
     model->evaluate(ForceInput<2>{Q, p, c, grid, prm, nullptr}, out);
 
@@ -253,15 +248,9 @@ TEST(IntegralBoundary3D, HydrostaticLatticeAtRest) {
     const auto model = makeIntegralForceModel<3>(s, vs, prm, &boundary);
     CellGrid<3> grid;
     grid.setup(lo, hi, model->support() * Real(1.05), 2);
-    std::vector<std::uint32_t> perm;
-    grid.sort(P.x, perm);
-    ParticleSet<3> Q;
-    for (auto k : perm) Q.push_back(P.x[k], P.v[k], P.rho[k], P.mass[k], P.h[k], ParticleType::fluid, P.id[k]);
-    std::vector<Real> p(Q.size()), c(Q.size());
-    for (std::size_t i = 0; i < Q.size(); ++i) {
-        p[i] = eos.pressure(Q.rho[i]);
-        c[i] = eos.soundSpeed(Q.rho[i]);
-    }
+    const ParticleSet<3> Q = sph::testing::sortedByCell(grid, P, true);
+    std::vector<Real> p, c;
+    sph::testing::pressureAndSoundSpeed(Q, eos, p, c);
     ForceResult<3> out;
     model->evaluate(ForceInput<3>{Q, p, c, grid, prm, nullptr}, out);
     const WendlandC2<3> W(prm.h);

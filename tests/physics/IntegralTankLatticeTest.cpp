@@ -10,6 +10,7 @@
 #include "kernels/WendlandC2.h"
 #include "physics/ForceModelIntegral.h"
 #include "physics/TaitEquationOfState.h"
+#include "support/SortedScene.h"
 
 #include <gtest/gtest.h>
 
@@ -74,15 +75,9 @@ RowBalance tankLattice(Real hOverDp, IntegralPressureForm form) {
     const auto model = makeIntegralForceModel<3>(s, vs, prm, &boundary, form);
     CellGrid<3> grid;
     grid.setup(lo, hi, model->support() * Real(1.05), 2);
-    std::vector<std::uint32_t> perm;
-    grid.sort(P.x, perm);
-    ParticleSet<3> Q;
-    for (auto k : perm) Q.push_back(P.x[k], P.v[k], P.rho[k], P.mass[k], P.h[k], ParticleType(P.type[k]), P.id[k]);
-    std::vector<Real> p(Q.size()), c(Q.size());
-    for (std::size_t i = 0; i < Q.size(); ++i) {
-        p[i] = eos.pressure(Q.rho[i]);
-        c[i] = eos.soundSpeed(Q.rho[i]);
-    }
+    const ParticleSet<3> Q = sph::testing::sortedByCell(grid, P);
+    std::vector<Real> p, c;
+    sph::testing::pressureAndSoundSpeed(Q, eos, p, c);
     ForceResult<3> out;
     model->evaluate(ForceInput<3>{Q, p, c, grid, prm, nullptr}, out);
 

@@ -14,6 +14,7 @@
 #include "kernels/WendlandC2.h"
 #include "physics/ForceModelIntegral.h"
 #include "physics/TaitEquationOfState.h"
+#include "support/SortedScene.h"
 
 #include <gtest/gtest.h>
 
@@ -104,17 +105,9 @@ WedgeResult wedgeLattice(IntegralPressureForm form, Real dp) {
     const auto model = makeIntegralForceModel<2>(sch, vs, prm, &boundary, form);
     CellGrid<2> grid;
     grid.setup(lo, hi, model->support() * Real(1.05), 2);
-    const ParticleSet<2>& P = r.particles;
-    std::vector<std::uint32_t> perm;
-    std::vector<Vec<2>> xs = P.x;
-    grid.sort(xs, perm);
-    ParticleSet<2> Q;
-    for (auto k : perm) Q.push_back(P.x[k], P.v[k], P.rho[k], P.mass[k], P.h[k], ParticleType(P.type[k]), P.id[k]);
-    std::vector<Real> p(Q.size()), c(Q.size());
-    for (std::size_t i = 0; i < Q.size(); ++i) {
-        p[i] = eos.pressure(Q.rho[i]);
-        c[i] = eos.soundSpeed(Q.rho[i]);
-    }
+    const ParticleSet<2> Q = sph::testing::sortedByCell(grid, r.particles);
+    std::vector<Real> p, c;
+    sph::testing::pressureAndSoundSpeed(Q, eos, p, c);
     ForceResult<2> out;
     model->evaluate(ForceInput<2>{Q, p, c, grid, prm, nullptr}, out);
 

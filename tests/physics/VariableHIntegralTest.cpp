@@ -753,6 +753,20 @@ TankBalance refinedTank(bool refined, TankForm form, bool held = false) {
 
 } // namespace
 
+// The bounds both dimensions share (the figures and their reasons above each test): on the
+// coarse lattice the wall-lattice form below the symmetric one; on the refined lattice down to
+// the wall the symmetric form off by more than 0.25 g, the coarse wall sum worse still, the
+// sub-lattice sum within 0.05 g and a fifth of the symmetric form, also sideways.
+static void expectRefinedTankBounds(const TankBalance& cSym, const TankBalance& cWl, const TankBalance& rSym,
+                             const TankBalance& rCoarse, const TankBalance& rSub) {
+    EXPECT_LT(cWl.worstAz, cSym.worstAz);
+    EXPECT_GT(rSym.worstAz, 0.25);
+    EXPECT_LT(rSub.worstAz, 0.05);
+    EXPECT_LT(rSub.worstAz, 0.2 * rSym.worstAz);
+    EXPECT_LT(rSub.worstSide, rSym.worstSide);
+    EXPECT_GT(rCoarse.worstAz, rSym.worstAz);
+}
+
 // Measured (worst row |a_z|/g below H - 2h, worst |a_side|/g; the first row's |G^w + grad gamma| /
 // |grad gamma|):
 //   coarse fluid   symmetric 0.358 / 0.052, wall lattice 0.122 / 0.050 (defect 0.025; the
@@ -778,12 +792,7 @@ TEST(VariableHIntegral, WallLatticeFormOnARefinedLatticeAtAWall) {
     const TankBalance cSym = refinedTank<2>(false, TankForm::symmetric), cWl = refinedTank<2>(false, TankForm::subLattice);
     const TankBalance rSym = refinedTank<2>(true, TankForm::symmetric), rCoarse = refinedTank<2>(true, TankForm::coarseWalls),
                       rSub = refinedTank<2>(true, TankForm::subLattice);
-    EXPECT_LT(cWl.worstAz, cSym.worstAz);
-    EXPECT_GT(rSym.worstAz, 0.25);
-    EXPECT_LT(rSub.worstAz, 0.05);
-    EXPECT_LT(rSub.worstAz, 0.2 * rSym.worstAz);
-    EXPECT_LT(rSub.worstSide, rSym.worstSide);
-    EXPECT_GT(rCoarse.worstAz, rSym.worstAz);
+    expectRefinedTankBounds(cSym, cWl, rSym, rCoarse, rSub);
     EXPECT_LT(rSub.floorDefect, IntegralWallLatticePressure::kFull);   // the floor row fully corrected
     EXPECT_GT(rSub.corrected, rCoarse.corrected);
     // the default, the blend: the sub-lattice's balance on the refined lattice down to the wall,
@@ -810,12 +819,7 @@ TEST(VariableHIntegral, WallLatticeFormOnARefinedLatticeAtAWall3D) {
     const TankBalance cSym = refinedTank<3>(false, TankForm::symmetric), cWl = refinedTank<3>(false, TankForm::subLattice);
     const TankBalance rSym = refinedTank<3>(true, TankForm::symmetric), rCoarse = refinedTank<3>(true, TankForm::coarseWalls),
                       rSub = refinedTank<3>(true, TankForm::subLattice);
-    EXPECT_LT(cWl.worstAz, cSym.worstAz);
-    EXPECT_GT(rSym.worstAz, 0.25);
-    EXPECT_LT(rSub.worstAz, 0.05);
-    EXPECT_LT(rSub.worstAz, 0.2 * rSym.worstAz);
-    EXPECT_LT(rSub.worstSide, rSym.worstSide);
-    EXPECT_GT(rCoarse.worstAz, rSym.worstAz);
+    expectRefinedTankBounds(cSym, cWl, rSym, rCoarse, rSub);
     EXPECT_LT(rSub.floorDefect, IntegralWallLatticePressure::kFull);
     EXPECT_GT(rSub.corrected, rCoarse.corrected);
     const TankBalance rBlend = refinedTank<3>(true, TankForm::blend);
