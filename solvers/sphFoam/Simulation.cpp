@@ -81,6 +81,23 @@ double adjustToWriteTime(double dt, double t, double tWrite) {
     return remaining / nWhole;
 }
 
+// A per-particle vector field as a state.h5 extra (n x D) and back.
+template <int D>
+ExtraArray vectorExtra(const char* name, const std::vector<Vec<D>>& v) {
+    ExtraArray e{name, D, {}};
+    e.data.reserve(v.size() * D);
+    for (const auto& vi : v)
+        for (int k = 0; k < D; ++k) e.data.push_back(vi[k]);
+    return e;
+}
+template <int D>
+std::vector<Vec<D>> vectorsOf(const std::vector<double>& data) {
+    std::vector<Vec<D>> v(data.size() / D);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        for (int k = 0; k < D; ++k) v[i][k] = data[i * D + k];
+    return v;
+}
+
 // INTEGRAL: the transport state of gamma written beside the particles (state.h5 /extra,
 // docs/output-formats.md), so that a restart continues bit for bit. A state written without it
 // (another wall method, an older version) starts with gamma exact on every particle.
@@ -100,19 +117,12 @@ void restoreIntegralTransport(IntegralBoundary<D>& b, const std::vector<std::int
     const auto& seen = find("integralSeen", 1);
     typename IntegralBoundary<D>::TransportState ts;
     ts.evaluations = std::int64_t(evaluations);
-    const std::size_t n = ids.size();
+    // the state file checked each extra's size: n * components
     ts.gamma.assign(gamma.begin(), gamma.end());
     ts.h.assign(h.begin(), h.end());
-    ts.gradGamma.resize(n);
-    ts.position.resize(n);
-    ts.seen.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {   // the state file checked each extra's size: n * components
-        for (int k = 0; k < D; ++k) {
-            ts.gradGamma[i][k] = grad[i * D + k];
-            ts.position[i][k] = x[i * D + k];
-        }
-        ts.seen[i] = seen[i] != 0;
-    }
+    ts.gradGamma = vectorsOf<D>(grad);
+    ts.position = vectorsOf<D>(x);
+    for (double f : seen) ts.seen.push_back(f != 0);
     b.setTransportState(ids, ts);
 }
 
@@ -208,10 +218,7 @@ public:
         }
         for (auto& e : extras) {
             if (e.name == "verletPreviousVelocity" && e.components == D) {
-                auto& vp = solver_->verletPreviousVelocity();
-                vp.resize(e.data.size() / D);
-                for (std::size_t i = 0; i < vp.size(); ++i)
-                    for (int k = 0; k < D; ++k) vp[i][k] = e.data[i * D + k];
+                solver_->verletPreviousVelocity() = vectorsOf<D>(e.data);
             } else if (e.name == "verletPreviousDensity") {
                 solver_->verletPreviousDensity() = e.data;
             }
@@ -413,26 +420,17 @@ private:
             info.strings["schemes"] = solver_->forceModel().name() + (s_.schemes.boundary == BoundaryType::lust ? ", LUST, " : s_.schemes.boundary == BoundaryType::integral ? ", INTEGRAL, " : ", DBC, ") + toString(solver_->scheme());
             std::vector<ExtraArray> extras;
             if (!solver_->verletPreviousVelocity().empty()) {
-                ExtraArray v{"verletPreviousVelocity", D, {}};
-                for (const auto& vi : solver_->verletPreviousVelocity())
-                    for (int k = 0; k < D; ++k) v.data.push_back(vi[k]);
-                extras.push_back(std::move(v));
+                extras.push_back(vectorExtra<D>("verletPreviousVelocity", solver_->verletPreviousVelocity()));
                 extras.push_back(ExtraArray{"verletPreviousDensity", 1, solver_->verletPreviousDensity()});
             }
             if (const auto* b = solver_->integral()) {   // INTEGRAL: gamma's transport state
                 const auto ts = b->transportState(P.id);
                 info.scalars["integralEvaluations"] = double(ts.evaluations);
-                ExtraArray g{"integralGradGamma", D, {}}, x{"integralPosition", D, {}}, seen{"integralSeen", 1, {}};
-                for (std::size_t i = 0; i < P.size(); ++i) {
-                    for (int k = 0; k < D; ++k) g.data.push_back(ts.gradGamma[i][k]);
-                    for (int k = 0; k < D; ++k) x.data.push_back(ts.position[i][k]);
-                    seen.data.push_back(ts.seen[i]);
-                }
                 extras.push_back(ExtraArray{"integralGamma", 1, ts.gamma});
-                extras.push_back(std::move(g));
-                extras.push_back(std::move(x));
+                extras.push_back(vectorExtra<D>("integralGradGamma", ts.gradGamma));
+                extras.push_back(vectorExtra<D>("integralPosition", ts.position));
                 extras.push_back(ExtraArray{"integralH", 1, ts.h});
-                extras.push_back(std::move(seen));
+                extras.push_back(ExtraArray{"integralSeen", 1, std::vector<double>(ts.seen.begin(), ts.seen.end())});
             }
             writeStateFile<D>(dir / "state.h5", P, info, extras);
         }
