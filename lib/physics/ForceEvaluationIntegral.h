@@ -215,16 +215,21 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
                 if (norm2(gg) > 0 && (pr2[i] > 0 || Pressure::continuity)) {
                     const Vec<D> xi = x[i];
                     Vec<D> gw = Vec<D>::zero();
+                    Real psi = 0;   // the wall particles' coverage, for the guard
                     grid.forEachNeighbourRange(xi, [&](std::uint32_t jb, std::uint32_t je) {
                         for (std::uint32_t j = jb; j < je; ++j) {
                             if (type[j] == fluid) continue;
                             const Vec<D> xij = xi - x[j];
                             const Real r2 = norm2(xij);
-                            if (r2 < support2) gw += (vol[j] * kernel.F(std::sqrt(r2))) * xij;
+                            if (r2 < support2) {
+                                const Real r = std::sqrt(r2);
+                                gw += (vol[j] * kernel.F(r)) * xij;
+                                psi += vol[j] * kernel.W(r);
+                            }
                         }
                     });
                     const Vec<D> d = gw + gg;   // minus the wall lattice's defect
-                    const Real w = Pressure::weight(norm2(d), norm2(gg));
+                    const Real w = Pressure::weight(psi, gammaW[i]);
                     ai -= d * (w * 2 * rho[i] * std::max(pr2[i], Real(0)));
                     // I-10w: the same defect in the continuity term of the particle's own
                     // velocity, rho_i v_i . (G_i - grad gamma_i) = -rho_i v_i . d

@@ -403,11 +403,12 @@ void evaluateForcesVariableH(const ForceInput<D>& in, const Kernel& kernel, cons
                 if (wall->gradGamma) {
                     const Vec<D> gg = wall->gradGamma[i];
                     if (norm2(gg) > 0) {
+                        Real psi = 0;
                         const Vec<D> gw = wallLatticeGradientAtH<D>(grid, x, m, rho, type, kernel, x[i], s[i], sF[i],
                                                                     sup2[i], m[i] / rho[i], wall->wallLatticeSub,
-                                                                    gg * (-1 / std::sqrt(norm2(gg))), volWall);
+                                                                    gg * (-1 / std::sqrt(norm2(gg))), volWall, &psi);
                         const Vec<D> d = gw + gg;
-                        const Real w = IntegralWallLatticePressure::weight(norm2(d), norm2(gg));
+                        const Real w = IntegralWallLatticePressure::weight(psi, wall->gamma[i]);
                         const Real pr2i = p[i] / (rho[i] * rho[i]);
                         a -= d * (w * 2 * rho[i] * std::max(pr2i, Real(0)));
                         dr += w * rho[i] * dot(v[i], d);

@@ -24,11 +24,21 @@
 //   still pushed apart by it). It is a per-particle term, not a pair term: the fluid's momentum
 //   is no longer conserved pair by pair next to walls (it is not anyway: the wall terms S_i are
 //   per particle). w_i guards a wall without its wall particles (a scene built by hand, a
-//   surface with fewer layers behind it): there |G^w_i + grad gamma_i| ~ |grad gamma_i| instead
-//   of the lattice's 0.078 |grad gamma_i| (first row) and 0.18 |grad gamma_i| (second row) in
-//   the 3-D tank at h/dp 1.5 (tests/physics/IntegralTankLatticeTest.cpp), and the correction
-//   would remove the whole p_i part of the wall term; w_i = 1 while the defect is below
-//   kFull |grad gamma_i|, falls linearly to 0 at kNone |grad gamma_i| (eq. I-9 there).
+//   surface with fewer layers behind it), where the correction would remove the whole p_i part
+//   of the wall term: it compares the wall particles' coverage psi_i = sum over the wall
+//   particles of V_j W_ij with the wall's share of the kernel, 1 - gamma_i (a wall filled with
+//   the lattice covers it: psi_i/(1 - gamma_i) is 0.39-0.92 by the wedge case's axis-aligned
+//   walls and 0.43-6.7 on its staircase slopes, gamma_i < 0.99, tests/physics/
+//   IntegralWedgeLatticeTest.cpp; 0 without wall particles). w_i = 1 while
+//   psi_i >= kFull (1 - gamma_i), falling linearly to 0 at kNone (1 - gamma_i); below kNone only
+//   at the support's edge of a filled wall (gamma_i > 0.99), where d_i is small.
+//   Why not the size of the defect d_i itself (the guard of sessions 6-7, w_i = 1 below
+//   0.25 |grad gamma_i|, 0 above 0.5): the correction -(2 p_i/rho_i) d_i is the gradient of
+//   sum_wall V_j W_ij + gamma_i, a conservative force for a frozen p_i, but w_i(x) d_i(x) is not
+//   one where w_i varies; at h/dp 1.3 the second row by a wall (|d_i| 0.39 |grad gamma_i|) and
+//   the wedge's staircase (0.3-3) sit in or past that ramp, and the still water over the wedge
+//   gained energy from it (dp 0.02, 0-2 s: mean kinetic energy 9e-3 M g H, against 5.5e-3 with
+//   the symmetric form and 8e-4 with w_i = 1; docs/boundary-conditions.md "The guard").
 //   I-10w: the continuity term rho_i sum_j V_j v_ij . grad W_ij - rho_i T_i has the same defect
 //   for the particle's own velocity, rho_i v_i . (G_i - grad gamma_i); + w_i rho_i v_i .
 //   (G^w_i + grad gamma_i) removes it (wherever grad gamma_i != 0, whatever p_i).
@@ -51,12 +61,13 @@ struct IntegralWallLatticePressure {
     // drho_i += (1/gamma_i) w_i rho_i v_i . (G^w_i + grad gamma_i)
     static constexpr bool continuity = true;
     static const char* name() { return "wall-lattice pressure and continuity (I-9w, I-10w)"; }
-    static constexpr Real kFull = Real(0.25), kNone = Real(0.5);
-    // w_i from |d|^2 = |G^w_i + grad gamma_i|^2 and |grad gamma_i|^2
-    static SPH_HOST_DEVICE Real weight(Real d2, Real gg2) {
-        if (d2 <= kFull * kFull * gg2) return 1;
-        if (d2 >= kNone * kNone * gg2) return 0;
-        return (kNone - std::sqrt(d2 / gg2)) / (kNone - kFull);
+    static constexpr Real kFull = Real(0.3), kNone = Real(0.15);
+    // w_i from the wall particles' coverage psi = sum_wall V_j W_ij and gamma_i
+    static SPH_HOST_DEVICE Real weight(Real psi, Real gamma) {
+        const Real wallShare = 1 - gamma;
+        if (psi >= kFull * wallShare) return 1;   // also gamma_i >= 1 (no wall in the kernel)
+        if (psi <= kNone * wallShare) return 0;
+        return (psi - kNone * wallShare) / ((kFull - kNone) * wallShare);
     }
 };
 

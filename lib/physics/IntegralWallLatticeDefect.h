@@ -28,7 +28,9 @@
 // sub-point within support_i is found when support_i + dp_j/4 <= S, true for a refined particle
 // (h_i <= 0.9 h0: 0.1 S = 0.2 h0 >= dp/4 for h0/dp >= 1.25; the cells also carry a skin).
 //
-// The guard (IntegralWallLatticePressure::weight) and the terms themselves are applied by the loop.
+// The guard (IntegralWallLatticePressure::weight) and the terms themselves are applied by the loop;
+// `coverage`, when given, receives the guard's psi_i = sum over the wall particles of V_j W(x_ij, h_i)
+// (the wall particles as they are, not the sub-lattice: it asks only whether they fill the wall).
 
 #include "core/Config.h"
 #include "core/ParticleSet.h"
@@ -60,7 +62,7 @@ template <int D, class Kernel>
 inline Vec<D> wallLatticeGradientAtH(const CellGrid<D>& grid, const Vec<D>* x, const Real* m, const Real* rho,
                                      const std::uint8_t* type, const Kernel& kernel, const Vec<D>& xi, Real si,
                                      Real sFi, Real sup2i, Real volI, int maxSub, const Vec<D>& wallSide = Vec<D>::zero(),
-                                     Real volW = 0) {
+                                     Real volW = 0, Real* coverage = nullptr) {
     constexpr std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::fluid);
     Vec<D> gw = Vec<D>::zero(), gwSub = Vec<D>::zero();
     // sub, the sub-lattice's step and the reach of a wall particle's sub-points, computed again
@@ -75,7 +77,7 @@ inline Vec<D> wallLatticeGradientAtH(const CellGrid<D>& grid, const Vec<D>* x, c
     const Real fineFactor = D == 2 ? Real(2.25) : Real(3.375);   // 1.5^D
     // the blend needs the fluid neighbours only for a particle finer than the walls
     const bool blend = maxSub > 1 && volW > 0 && volI * fineFactor < volW;
-    Real wAll = 0, wFine = 0;
+    Real wAll = 0, wFine = 0, psi = 0;
     grid.forEachNeighbourRange(xi, [&](std::uint32_t jb, std::uint32_t je) {
         for (std::uint32_t j = jb; j < je; ++j) {
             if (type[j] == fluid) {
@@ -110,6 +112,7 @@ inline Vec<D> wallLatticeGradientAtH(const CellGrid<D>& grid, const Vec<D>* x, c
             }
             const Vec<D> xij = xi - x[j];
             const Real r2 = norm2(xij);
+            if (coverage && r2 < sup2i) psi += vj * kernel.W(std::sqrt(r2) * si);   // W(r, h_i) = s_i^D W(r s_i, h0)
             if (sub == 1) {
                 if (r2 < sup2i) {
                     const Vec<D> t = (vj * (sFi * kernel.F(std::sqrt(r2) * si))) * xij;
@@ -134,6 +137,11 @@ inline Vec<D> wallLatticeGradientAtH(const CellGrid<D>& grid, const Vec<D>* x, c
             }
         }
     });
+    if (coverage) {
+        Real sD = si;
+        for (int a = 1; a < D; ++a) sD *= si;
+        *coverage = psi * sD;
+    }
     if (!anySub) return gw;               // no wall particle split: the plain sum (gw == gwSub)
     if (!blend) return gwSub;             // no blend asked: the sub-lattice
     const Real f = wAll > 0 ? wFine / wAll : Real(1);

@@ -61,15 +61,28 @@ struct WedgeResult {
     Real worstWalls = 0;            // largest |a_i|/g over all regions but the free surface
     Real maxFull[kRegions] = {};    // largest |a_i|/g with the I-9w correction at w_i = 1 everywhere
     Real maxComplete[kRegions] = {};  // largest |G^f_i + G^w_i| / |grad gamma_i| (gamma_i < 0.99)
-    int offByGuard[kRegions] = {};  // particles with gamma_i < 0.99 the |d| guard switches off (w_i = 0)
+    int offByGuard[kRegions] = {};  // particles with gamma_i < 0.99 the guard does not weigh fully (w_i < 1)
     int nearWall[kRegions] = {};    // particles with gamma_i < 0.99
+    Real minCover[kRegions] = {};   // smallest psi_i / (1 - gamma_i) (gamma_i < 0.99)
+    Real maxCover[kRegions] = {};   // largest
+    std::vector<Vec<2>> accById;    // a_i by particle id (fluid; walls and unset: NaN)
 };
 
-WedgeResult wedgeLattice(IntegralPressureForm form, Real dp) {
+// withoutWalls: the same scene with its wall particles removed (INTEGRAL does not use them but for
+// the wall-lattice terms; the guard must then switch those off).
+WedgeResult wedgeLattice(IntegralPressureForm form, Real dp, bool withoutWalls = false) {
     CaseSettings cs = readCase(std::string(SPH_SOURCE_DIR) + "/tutorials/stillWater/wedge2D", true, true);
     PreProcessSettings& pre = *cs.preProcess;
     pre.dp = dp;
     auto r = geometry::buildInitialParticles<2>(pre, cs.physics, cs.schemes);
+    if (withoutWalls) {
+        ParticleSet<2> f;
+        for (std::size_t i = 0; i < r.particles.size(); ++i)
+            if (r.particles.type[i] == std::uint8_t(ParticleType::fluid))
+                f.push_back(r.particles.x[i], r.particles.v[i], r.particles.rho[i], r.particles.mass[i],
+                            r.particles.h[i], ParticleType::fluid, r.particles.id[i], r.particles.level[i]);
+        r.particles = f;
+    }
     // the elements, as sphPreProcess builds them (tank box + wedge polyline, hidden ones removed)
     const geometry::CaseSurfaces s = geometry::buildCaseSurfaces(pre, 2, cs.caseDir);
     BoundaryElementSet<2> e;
@@ -112,7 +125,10 @@ WedgeResult wedgeLattice(IntegralPressureForm form, Real dp) {
     model->evaluate(ForceInput<2>{Q, p, c, grid, prm, nullptr}, out);
 
     WedgeResult res;
-    for (int k = 0; k < kRegions; ++k) res.minW[k] = 1;
+    for (int k = 0; k < kRegions; ++k) res.minW[k] = res.minCover[k] = 1e30;
+    std::int64_t maxId = 0;
+    for (std::size_t i = 0; i < Q.size(); ++i) maxId = std::max(maxId, Q.id[i]);
+    res.accById.assign(std::size_t(maxId + 1), Vec<2>{Real(NAN), Real(NAN)});
     const WendlandC2<2> W(prm.h);
     const Real band = 2 * prm.h;
     for (std::size_t i = 0; i < Q.size(); ++i) {
@@ -123,15 +139,20 @@ WedgeResult wedgeLattice(IntegralPressureForm form, Real dp) {
         res.meanAcc[k] += a;
         ++res.count[k];
         if (k != 6) res.worstWalls = std::max(res.worstWalls, a);
+        res.accById[std::size_t(Q.id[i])] = out.acc[i];
         const Vec<2> gg = boundary.gradGamma()[i];
         if (!(norm(gg) > 0)) continue;
         Vec<2> gw = Vec<2>::zero(), gf = Vec<2>::zero();
+        Real psi = 0;
         for (std::size_t j = 0; j < Q.size(); ++j) {
             const Vec<2> xij = Q.x[i] - Q.x[j];
             const Real rr = norm(xij);
             if (!(rr < W.support()) || j == i) continue;
             if (Q.type[j] == std::uint8_t(ParticleType::fluid)) gf += (Q.mass[j] / Q.rho[j] * W.F(rr)) * xij;
-            else gw += (Q.mass[j] / Q.rho[j] * W.F(rr)) * xij;
+            else {
+                gw += (Q.mass[j] / Q.rho[j] * W.F(rr)) * xij;
+                psi += Q.mass[j] / Q.rho[j] * W.W(rr);
+            }
         }
         const Real rel = norm(gw + gg) / norm(gg);
         const Real gam = boundary.gamma()[i];
@@ -144,47 +165,70 @@ WedgeResult wedgeLattice(IntegralPressureForm form, Real dp) {
         if (gam < 0.99 && Q.x[i][1] < Real(0.6) - band) {   // below the free surface's kernel layer
             ++res.nearWall[k];
             res.maxComplete[k] = std::max(res.maxComplete[k], norm(gf + gw) / norm(gg));
-            if (IntegralWallLatticePressure::weight(norm2(gw + gg), norm2(gg)) == 0) ++res.offByGuard[k];
+            if (IntegralWallLatticePressure::weight(psi, gam) < 1) ++res.offByGuard[k];
+            res.minCover[k] = std::min(res.minCover[k], psi / (1 - gam));
+            res.maxCover[k] = std::max(res.maxCover[k], psi / (1 - gam));
         }
         res.maxRel[k] = std::max(res.maxRel[k], rel);
-        res.minW[k] = std::min(res.minW[k], IntegralWallLatticePressure::weight(norm2(gw + gg), norm2(gg)));
+        res.minW[k] = std::min(res.minW[k], IntegralWallLatticePressure::weight(psi, gam));
     }
-    std::printf("wedge2D dp %.3f, %s: region  n  max|a|/g  mean|a|/g  max|d|/|grad gamma|  min w  "
-                "[gamma<0.99: n  w=0  max|G^f+G^w|/|grad gamma|]  max|a|/g at w=1\n", double(dp),
-                form == IntegralPressureForm::symmetric ? "symmetric" : "wall lattice");
+    std::printf("wedge2D dp %.3f, %s%s: region  n  max|a|/g  mean|a|/g  max|d|/|grad gamma|  min w  "
+                "[gamma<0.99: n  w<1  max|G^f+G^w|/|grad gamma|  psi/(1-gamma) min max]  max|a|/g at w=1\n", double(dp),
+                form == IntegralPressureForm::symmetric ? "symmetric" : "wall lattice", withoutWalls ? ", no wall particles" : "");
     for (int k = 0; k < kRegions; ++k) {
         if (res.count[k]) res.meanAcc[k] /= res.count[k];
-        std::printf("  %-13s %5d  %8.4f  %8.4f  %10.4g  %6.3f   %4d %4d  %8.2e   %8.4f\n", regionName[k], res.count[k],
-                    double(res.maxAcc[k]), double(res.meanAcc[k]), double(res.maxRel[k]), double(res.minW[k]),
-                    res.nearWall[k], res.offByGuard[k], double(res.maxComplete[k]), double(res.maxFull[k]));
+        std::printf("  %-13s %5d  %8.4f  %8.4f  %10.4g  %6.3f   %4d %4d  %8.2e  %6.3f %6.3f   %8.4f\n", regionName[k],
+                    res.count[k], double(res.maxAcc[k]), double(res.meanAcc[k]), double(res.maxRel[k]),
+                    double(res.minW[k]), res.nearWall[k], res.offByGuard[k], double(res.maxComplete[k]),
+                    double(res.minCover[k]), double(res.maxCover[k]), double(res.maxFull[k]));
     }
     return res;
 }
 
 } // namespace
 
-// Measured at dp 0.02 (max |a_i|/g; symmetric / wall lattice (I-9w with its guard) / I-9w at w_i = 1):
-// tank walls 1.27 / 0.71 / 0.084, tank corners 2.45 / 0.99 / 0.073, slopes 16.2 / 16.2 / 0.31,
-// apex 10.5 / 10.5 / 0.31, feet 18.5 / 18.5 / 0.20 (docs/boundary-conditions.md "The
-// wall-lattice form (I-9w) on the wedge"). On the initial state fluid and wall particles are one lattice everywhere,
-// the slopes included (|G^f_i + G^w_i| < 1e-13 |grad gamma_i| below the surface layer): there
-// d_i = G^w_i + grad gamma_i IS the fluid's defect, yet on the staircase |d_i| is 0.3-3 |grad gamma_i|,
-// beyond the guard's kNone = 0.5, so the guard takes the slopes for a wall without wall particles
-// and leaves the symmetric form's 10-18 g there: the start-up on the slopes is the symmetric form's
-// under both forms, and what makes I-9w worse in the runs comes later (docs: the 2 s runs).
-// Bounds (what must hold, not the defects measured above, which the printout reports): the
-// lattice's completeness to round-off (1e-9 of |grad gamma_i|, the sums are O(1/h)); I-9w with
-// its guard never above the symmetric form on this state (w_i in [0, 1] scales a correction that,
-// on a complete lattice, removes the defect of the uniform part); at w_i = 1 below 0.5 g in every
-// wall region (what is left is the first-moment error of the hydrostatic variation, p_j - p_i ~
-// rho g |x_ij|, on the staircase: 0.31 g measured, the tank's 0.1 g bound of
-// IntegralTankLattice3D scaled by the staircase's larger |d|).
+// Measured at dp 0.02 (max |a_i|/g; symmetric / I-9w at w_i = 1): tank walls 1.27 / 0.084, tank
+// corners 2.45 / 0.073, slopes 16.2 / 0.31, apex 10.5 / 0.31, feet 18.5 / 0.20
+// (docs/boundary-conditions.md "The wall-lattice form (I-9w) on the wedge"). On the initial state
+// fluid and wall particles are one lattice everywhere, the slopes included (|G^f_i + G^w_i| <
+// 1e-13 |grad gamma_i| below the surface layer): there d_i = G^w_i + grad gamma_i IS the fluid's
+// defect, although on the staircase |d_i| is 0.3-3 |grad gamma_i|. The guard of sessions 6-7 (on
+// |d_i|, kNone 0.5) took the slopes for a wall without wall particles and left the symmetric
+// form's 10-18 g there; the coverage guard (psi_i against 1 - gamma_i) sees the wall particles.
+// Bounds: the lattice's completeness to round-off (1e-9 of |grad gamma_i|, the sums are O(1/h));
+// the guard fully on for every particle by a wall (the wall particles fill every wall of this
+// case: psi_i/(1 - gamma_i) measured in [0.39, 6.7] where gamma_i < 0.99, kFull 0.3); I-9w then below
+// 0.5 g in every wall region (what is left is the first-moment error of the hydrostatic
+// variation, p_j - p_i ~ rho g |x_ij|, on the staircase: 0.31 g measured, the tank's 0.1 g bound
+// of IntegralTankLattice3D scaled by the staircase's larger |d|) and never above the symmetric
+// form; without the wall particles the guard must switch the correction off: the wall-lattice
+// form then gives the symmetric form's accelerations (to round-off).
 TEST(IntegralWedgeLattice2D, PressureFormsOnTheInitialState) {
     const WedgeResult sym = wedgeLattice(IntegralPressureForm::symmetric, 0.02);
     const WedgeResult wl = wedgeLattice(IntegralPressureForm::wallLattice, 0.02);
     for (int k = 1; k < 6; ++k) {
         EXPECT_LT(sym.maxComplete[k], 1e-9) << regionName[k];
+        EXPECT_EQ(wl.offByGuard[k], 0) << regionName[k];
+        EXPECT_LT(wl.maxAcc[k], 0.5) << regionName[k];
         EXPECT_LE(wl.maxAcc[k], sym.maxAcc[k] + 1e-9) << regionName[k];
         EXPECT_LT(sym.maxFull[k], 0.5) << regionName[k];
     }
+}
+
+TEST(IntegralWedgeLattice2D, GuardSwitchesTheCorrectionOffWithoutWallParticles) {
+    const WedgeResult sym = wedgeLattice(IntegralPressureForm::symmetric, 0.02, true);
+    const WedgeResult wl = wedgeLattice(IntegralPressureForm::wallLattice, 0.02, true);
+    ASSERT_EQ(sym.accById.size(), wl.accById.size());
+    Real worst = 0;
+    int compared = 0;
+    for (std::size_t k = 0; k < sym.accById.size(); ++k) {
+        if (std::isnan(sym.accById[k][0])) continue;
+        worst = std::max(worst, norm(sym.accById[k] - wl.accById[k]) / Real(9.81));
+        ++compared;
+    }
+    EXPECT_GT(compared, 2000);
+    EXPECT_LT(worst, 1e-9);
+    // and those accelerations are the symmetric form's start-up (several g on the slopes), which
+    // the correction would otherwise have removed
+    EXPECT_GT(wl.maxAcc[3], 5);
 }
