@@ -203,16 +203,31 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         fluidStart_.resize(std::size_t(nc) + 1);
         fluidIdx_.resize(n);
         fluidX_.resize(n);
-        std::uint32_t m = 0;
+        // and, when asked (setWallLists), the wall particles of each cell likewise, for the
+        // wall-lattice sum G^w_i of the pair loop (physics/ForceEvaluationIntegral.h: the same j
+        // in the same order as its scan of the cells that skipped the fluid, V_j the same
+        // expression as volume_ below)
+        const bool walls = wallLists_;
+        if (walls) {
+            wallStart_.resize(std::size_t(nc) + 1);
+            wallX_.resize(n);
+            wallVol_.resize(n);
+        }
+        std::uint32_t m = 0, mw = 0;
         for (std::int64_t c = 0; c < nc; ++c) {
             fluidStart_[std::size_t(c)] = m;
+            if (walls) wallStart_[std::size_t(c)] = mw;
             for (std::uint32_t j = cs[c]; j < cs[c + 1]; ++j)
                 if (P.type[j] == fluidType) {
                     if constexpr (D == 3) fluidX_[m] = P.x[j];
                     fluidIdx_[m++] = j;
+                } else if (walls) {
+                    wallX_[mw] = P.x[j];
+                    wallVol_[mw++] = P.mass[j] / P.rho[j];
                 }
         }
         fluidStart_[std::size_t(nc)] = m;
+        if (walls) wallStart_[std::size_t(nc)] = mw;
     }
     // the pre-filter buffers (element loop: a stencil row of slots; wall pressure: of fluid particles)
     for (auto& c : candBuf_)
@@ -301,8 +316,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     }
 
     // 2-3. Surface terms and gamma per fluid particle.
-    Real maxId = -1;
-    for (std::size_t i = 0; i < n; ++i) maxId = std::max(maxId, Real(P.id[i]));
+    std::int64_t maxId = -1;   // in integers: a max through int -> double conversions was a latency chain
+    for (std::size_t i = 0; i < n; ++i) maxId = std::max(maxId, std::int64_t(P.id[i]));
     const std::size_t nId = std::size_t(maxId + 1);
     if (gammaById_.size() < nId) {
         gammaById_.resize(nId, 1);
@@ -546,6 +561,9 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     in_.surfaceDiv = div_.data();
     in_.fluidStart = fluidStart_.data();
     in_.fluidIdx = fluidIdx_.data();
+    in_.wallStart = wallLists_ ? wallStart_.data() : nullptr;
+    in_.wallX = wallLists_ ? wallX_.data() : nullptr;
+    in_.wallVolume = wallLists_ ? wallVol_.data() : nullptr;
     return in_;
 }
 

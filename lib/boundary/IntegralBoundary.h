@@ -70,6 +70,10 @@ public:
     void setSafetyDistance(Real d0) { safetyDistance_ = d0; }
     std::size_t repelledCount() const { return repelled_; }   // (particle, evaluation) events so far
     int anchorEvery() const { return anchorEvery_; }
+    // Whether update() also lists each cell's wall particles (IntegralInput::wallStart, wallX,
+    // wallVolume) for the wall-lattice sum of the uniform pair loop (set by its force model when
+    // the pressure policy is IntegralWallLatticePressure; off: nothing of it runs).
+    void setWallLists(bool on) { wallLists_ = on; }
 
     // The boundary pass (steps 1-3 above) for the current particles; p: pressure per particle,
     // grid: the particles' cell grid sorted for the current order.
@@ -153,6 +157,10 @@ private:
     std::vector<Real> pS_, rhoS_;            // per element
     std::vector<std::uint32_t> fluidStart_, fluidIdx_;   // the fluid particles of each particle cell
     std::vector<Vec<D>> fluidX_;             // 3-D: their positions, in the same order (the pre-filter's)
+    bool wallLists_ = false;                 // and the wall particles of each cell (setWallLists)
+    std::vector<std::uint32_t> wallStart_;
+    std::vector<Vec<D>> wallX_;              // their positions and volumes m/rho, in the same order
+    std::vector<Real> wallVol_;
     std::vector<Real> gamma_, div_;          // per particle (current order)
     std::vector<Real> pOverRho2_, volume_;
     std::vector<Vec<D>> gradGamma_, acc_;

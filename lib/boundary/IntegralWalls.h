@@ -35,6 +35,14 @@ struct IntegralInput {
     // fluidIdx[fluidStart[c] .. fluidStart[c + 1]) (the pair loop visits only these).
     const std::uint32_t* fluidStart = nullptr;
     const std::uint32_t* fluidIdx = nullptr;
+    // The non-fluid (wall) particles of each cell, in the current order, as packed copies of
+    // their positions and volumes V_j = m_j/rho_j: cell c's are wallX[wallStart[c] ..
+    // wallStart[c + 1]). Read by the uniform loop's wall-lattice sum G^w_i (eqs. I-9w, I-10w)
+    // instead of a scan of every particle of the cells; null unless the boundary was asked for
+    // them (IntegralBoundary::setWallLists: only the wall-lattice pressure policy does).
+    const std::uint32_t* wallStart = nullptr;
+    const Vec<D>* wallX = nullptr;
+    const Real* wallVolume = nullptr;
     // grad gamma_i at each particle's own h, for the wall-lattice correction (eqs. I-9w, I-10w)
     // of the variable-h loop; set by its force model (physics/ForceModelVariableHFactory.h) from
     // IntegralBoundary::gradGamma(); null: the symmetric form of eq. I-9.

@@ -23,6 +23,7 @@
 #include "neighbours/CellStrips.h"
 #include "physics/ForceEvaluation.h"
 #include "physics/IntegralPressureForm.h"
+#include "physics/IntegralWallLatticeSum.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,8 +45,9 @@ namespace sph {
 // and drho_i of a fluid particle with grad gamma_i != 0 with its wall-lattice corrections (eqs.
 // I-9w, I-10w),
 // summed over the wall particles of its stencil when the particle is finished (a gather that
-// reads positions only: race-free); gradGamma: grad gamma_i of the boundary pass, in the
-// current order. IntegralSymmetricPressure does not read it (it may be null).
+// reads positions only: race-free), from the boundary pass's per-cell wall lists
+// (physics/IntegralWallLatticeSum.h; IntegralBoundary::setWallLists); gradGamma: grad gamma_i of
+// the boundary pass, in the current order. IntegralSymmetricPressure does not read it (it may be null).
 template <int D, class Pressure, class Kernel, class Viscosity, class Diffusion>
 void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wall, const Kernel& kernel,
                             const Viscosity& visc, const Diffusion& diffusion, ForceResult<D>& out,
@@ -56,6 +58,8 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     out.drho.resize(n);
     if constexpr (Pressure::wallLattice) {
         if (!gradGamma) throw std::logic_error("evaluateForcesIntegral: the wall-lattice pressure needs grad gamma");
+        if (!wall.wallStart)
+            throw std::logic_error("evaluateForcesIntegral: the wall-lattice pressure needs the wall lists (IntegralBoundary::setWallLists)");
     }
 
     const Vec<D>* x = P.x.data();
@@ -93,6 +97,9 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     // every particle of the cells that skips the walls: the sums are bit for bit the same).
     const std::uint32_t* fStart = wall.fluidStart;
     const std::uint32_t* fIdx = wall.fluidIdx;
+    const std::uint32_t* wStart = wall.wallStart;   // wall-lattice pressure only (else null, unread)
+    const Vec<D>* wX = wall.wallX;
+    const Real* wVol = wall.wallVolume;
     const int kc = grid.cellsPerRadius();
     const int* nAxis = grid.cellsPerAxis();
     // CellGrid::forwardRanges over the fluid lists: the forward half of cell c's stencil, as
@@ -199,48 +206,44 @@ void evaluateForcesIntegral(const ForceInput<D>& in, const IntegralInput<D>& wal
     };
 
     // A particle's sums are complete once its strip and the one before have run.
-    auto finishStrip = [&](int s, Real& acc2, Real& cmax) {
+    auto finishStrip = [&](int s, Real& acc2Out, Real& cmaxOut) {
         const std::uint32_t b = stripSet.firstParticle(s), e = stripSet.firstParticle(s + 1);
+        // the running maxima in registers, not through the references (a store and reload per
+        // particle, a dependency chain through memory: 16 % of this step's profile samples)
+        Real acc2 = acc2Out, cmax = cmaxOut;
+        Vec<D>* const accF = acc;   // and the output pointers (reloaded after each store otherwise)
+        Real* const drhoF = drho;
         for (std::uint32_t i = b; i < e; ++i) {
             cmax = std::max(cmax, cs[i]);
             if (type[i] != fluid) {   // inert wall particle
-                acc[i] = Vec<D>::zero();
-                drho[i] = 0;
+                accF[i] = Vec<D>::zero();
+                drhoF[i] = 0;
                 continue;
             }
             const Real invGamma = 1 / gammaW[i];
-            Vec<D> ai = acc[i] + sAcc[i];
+            Vec<D> ai = accF[i] + sAcc[i];
             if constexpr (Pressure::wallLattice) {   // eq. I-9w, near a wall only; 2 p_i/rho_i = 2 rho_i p_i/rho_i^2
                 const Vec<D> gg = gradGamma[i];
                 if (norm2(gg) > 0 && (pr2[i] > 0 || Pressure::continuity)) {
-                    const Vec<D> xi = x[i];
-                    Vec<D> gw = Vec<D>::zero();
-                    Real psi = 0;   // the wall particles' coverage, for the guard
-                    grid.forEachNeighbourRange(xi, [&](std::uint32_t jb, std::uint32_t je) {
-                        for (std::uint32_t j = jb; j < je; ++j) {
-                            if (type[j] == fluid) continue;
-                            const Vec<D> xij = xi - x[j];
-                            const Real r2 = norm2(xij);
-                            if (r2 < support2) {
-                                const Real r = std::sqrt(r2);
-                                gw += (vol[j] * kernel.F(r)) * xij;
-                                psi += vol[j] * kernel.W(r);
-                            }
-                        }
-                    });
+                    // over the wall lists only (physics/IntegralWallLatticeSum.h: the same sum, bit
+                    // for bit, as a scan of every particle of the stencil cells)
+                    Real psi;   // the wall particles' coverage, for the guard
+                    const Vec<D> gw = wallLatticeSum<D>(grid, wStart, wX, wVol, kernel, support2, x[i], psi);
                     const Vec<D> d = gw + gg;   // minus the wall lattice's defect
                     const Real w = Pressure::weight(psi, gammaW[i]);
                     ai -= d * (w * 2 * rho[i] * std::max(pr2[i], Real(0)));
                     // I-10w: the same defect in the continuity term of the particle's own
                     // velocity, rho_i v_i . (G_i - grad gamma_i) = -rho_i v_i . d
-                    if constexpr (Pressure::continuity) drho[i] += w * rho[i] * dot(v[i], d);
+                    if constexpr (Pressure::continuity) drhoF[i] += w * rho[i] * dot(v[i], d);
                 }
             }
             const Vec<D> a = ai * invGamma + g;
             acc2 = std::max(acc2, norm2(a));
-            acc[i] = a;
-            drho[i] = (drho[i] - rho[i] * sDiv[i]) * invGamma;
+            accF[i] = a;
+            drhoF[i] = (drhoF[i] - rho[i] * sDiv[i]) * invGamma;
         }
+        acc2Out = acc2;
+        cmaxOut = cmax;
     };
     auto zeroStrip = [&](int s) { clearStripSums(stripSet, s, acc, drho); };
 

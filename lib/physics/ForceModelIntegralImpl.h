@@ -17,6 +17,7 @@ public:
     IntegralForceModel(Kernel<D> k, Viscosity v, Diffusion d, const char* kernelName, IntegralBoundary<D>* b)
         : kernel_(k), visc_(v), diff_(d), kernelName_(kernelName), boundary_(b) {
         boundary_->setKernel(integralKernel(kernel_));
+        boundary_->setWallLists(Pressure::wallLattice);   // the wall-lattice sum's wall lists, only for that policy
     }
     void evaluate(const ForceInput<D>& in, ForceResult<D>& out) const override {
         const IntegralInput<D>& w = boundary_->update(in.particles, in.p, in.grid, in.prm);

@@ -11,7 +11,8 @@
 #
 #   tests/benchmarks/run-integral-cost.sh [BIN] [REPEATS]      BIN defaults to build/bin
 #   (DP2, END2, DP3, END3 in the environment change the cases: defaults 0.05 0.3 0.05 0.05;
-#   MODES="dbc lust" or "dbc integral" leaves one out, its column then reads 0)
+#   MODES="dbc lust" or "dbc integral" leaves one out, its column then reads 0; CASES="2d" or
+#   "3d" runs one of the two cases only)
 set -euo pipefail
 here=$(cd "${0%/*}" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -22,6 +23,7 @@ end2=${END2:-0.3}
 dp3=${DP3:-0.05}
 end3=${END3:-0.05}
 modes=${MODES:-dbc lust integral}
+cases=${CASES:-2d 3d}
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -43,6 +45,8 @@ printf "%-12s %5s %9s %22s %22s %22s %8s %8s\n" case dp particles "DBC ms/step (
     "INTEGRAL ms/step (st.)" LUST/DBC INT/DBC
 for spec in "damBreak2D damBreak/damBreak2D $dp2 $end2" "damBreak3D damBreak/damBreak3D $dp3 $end3"; do
     read -r name tut dp end <<< "$spec"
+    tag=${name: -2}
+    [[ " $cases " == *" ${tag,,} "* ]] || continue   # damBreak2D -> 2d
     declare -A best=() steps=()
     for b in $modes; do prepare "${name}_$b" "$root/tutorials/$tut" $b "$dp" "$end"; done
     particles=0
