@@ -159,6 +159,8 @@ void IntegralBoundary<D>::buildElementGrid(Real hReach) {
             const auto& v = e_.vertices[eOrder_[k]];
             gaussPoints_[k] = integral::triangleGaussPoints(v[0], v[1], v[2]);
         }
+        // the per-cell candidate lists, cells half the element grid's (IntegralElementCells.h)
+        ecells_.build(lo, hi, Real(0.5) * (R + rMax), slotCentre_, slotReach2_);
     }
 }
 
@@ -239,9 +241,9 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
     const Vec<D>* fX = fluidX_.data();
     const int kc = grid.cellsPerRadius();
     const int* nAxis = grid.cellsPerAxis();
-    // Pre-filter of each stencil row's fluid particles (branch-free, from the packed positions
-    // fluidX_): within the largest support of the fluid (h_max), with the margin of slotReach2_,
-    // a superset of the j the sum keeps by its own tests below, visited in the same order.
+    // 3-D pre-filter of a fluid particle's candidate elements (branch-free, from the packed
+    // positions fluidX_): within the largest support of the fluid (h_max), with the margin of
+    // slotReach2_, a superset of the pairs the sum keeps by its own tests below.
     const Real hR2 = (hMax == K_.h ? R2 : K_.qR * K_.qR * hMax * hMax) * (1 + Real(1e-9));
     // K_.W from the kernel's nonzero coefficients only: bit for bit K_.W, whose Horner sum over
     // all kMaxCoef stays exactly 0 through the zero leading ones (q >= 0)
@@ -250,13 +252,11 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         const Real q = r * K_.invH;
         return q >= K_.qR ? Real(0) : integral::horner(K_.w[K_.piece(q)], nWs, q);
     };
+    // The sums per element: 3-D by scatter from the fluid particles (below), 2-D gathered here
+    // from the element's stencil rows.
+    const std::size_t neGather = D == 2 ? ne : 0;
 #pragma omp parallel for schedule(dynamic, 64)
-    for (std::size_t s = 0; s < ne; ++s) {
-#ifdef _OPENMP
-        std::uint32_t* cand = candBuf_[std::size_t(omp_get_thread_num())].data();
-#else
-        std::uint32_t* cand = candBuf_[0].data();
-#endif
+    for (std::size_t s = 0; s < neGather; ++s) {
         const Vec<D> xs = e_.centre[s];
         Real sw = 0, swp = 0;
         // the stencil rows of the cell of xs (as CellGrid::forEachNeighbourRange)
@@ -268,16 +268,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         }
         auto row = [&](std::int64_t r) {
             const std::uint32_t qb = fStart[r + lo[0]], qe = fStart[r + hi[0] + 1];
-            std::uint32_t nCand = qe - qb;   // 2-D: few candidates, the test below alone is as fast
-            if constexpr (D == 3) {
-                nCand = 0;
-                for (std::uint32_t q = qb; q < qe; ++q) {
-                    cand[nCand] = q;
-                    nCand += norm2(xs - fX[q]) < hR2;
-                }
-            }
-            for (std::uint32_t c = 0; c < nCand; ++c) {
-                const std::uint32_t j = fIdx[D == 3 ? cand[c] : qb + c];
+            for (std::uint32_t q = qb; q < qe; ++q) {   // 2-D: few candidates, no pre-filter
+                const std::uint32_t j = fIdx[q];
                 const Real r2 = norm2(xs - P.x[j]);
                 Real w;
                 if (!ownH[j]) {
@@ -295,18 +287,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                 swp += w * (p[j] + P.rho[j] * dot(g, xs - P.x[j]));
             }
         };
-        if constexpr (D == 2) {
-            for (int y = lo[1]; y <= hi[1]; ++y) row(std::int64_t(y) * nAxis[0]);
-        } else {
-            for (int z = lo[2]; z <= hi[2]; ++z) {
-                // a plane of rows without fluid (its first row's start to its last row's end,
-                // cells numbered with x fastest) is skipped in two loads
-                const std::int64_t r0 = (std::int64_t(z) * nAxis[1] + lo[1]) * nAxis[0];
-                const std::int64_t r1 = (std::int64_t(z) * nAxis[1] + hi[1]) * nAxis[0];
-                if (fStart[r0 + lo[0]] == fStart[r1 + hi[0] + 1]) continue;
-                for (int y = lo[1]; y <= hi[1]; ++y) row((std::int64_t(z) * nAxis[1] + y) * nAxis[0]);
-            }
-        }
+        for (int y = lo[1]; y <= hi[1]; ++y) row(std::int64_t(y) * nAxis[0]);
         if (sw > 0) {
             const Real ps = std::max(Real(0), swp / sw);
             pS_[s] = ps;
@@ -314,6 +295,83 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
             if (ps > 0) rhoS_[s] = prm.rho0 * std::pow(ps * invB + 1, invGamma);
         }
     }
+
+    // 3-D: the same sums by scatter. Each fluid particle j, in the order of the fluid lists
+    // (increasing sorted index, the order in which an element's stencil rows met them), adds its
+    // terms to the elements of its cell's candidate list (IntegralElementCells.h: every element
+    // whose centre lies within the largest support of x_j is on it) that pass the same tests:
+    // every element's sums get the same terms in the same order as the gather's, bit for bit,
+    // while a dry element costs nothing and a particle next to a wall reads some 250 list entries
+    // instead of an element's 125 particle cells (docs/performance.md "Eighth session"). Threads
+    // own disjoint slot ranges (each visits every particle, its list cut to the range by
+    // bisection: the lists are sorted), so no two add to one element and no element's order
+    // depends on the thread count.
+    if constexpr (D == 3) {
+        const std::size_t nk = eOrder_.size();
+        swK_.assign(nk, 0);
+        swpK_.assign(nk, 0);
+        const std::uint32_t nf = fStart[grid.cellCount()];
+        const std::uint32_t* slots = ecells_.slot.data();
+        Real* swK = swK_.data();
+        Real* swpK = swpK_.data();
+#pragma omp parallel
+        {
+            std::size_t t = 0, nt = 1;
+#ifdef _OPENMP
+            t = std::size_t(omp_get_thread_num());
+            nt = std::size_t(omp_get_num_threads());
+#endif
+            std::uint32_t* cand = candBuf_[t].data();
+            const std::uint32_t k0 = std::uint32_t(nk * t / nt), k1 = std::uint32_t(nk * (t + 1) / nt);
+            for (std::uint32_t q = 0; q < nf; ++q) {
+                const std::uint32_t j = fIdx[q];
+                const Vec<D> xj = fX[q];
+                const std::size_t c = ecells_.cellOf(xj);
+                const std::uint32_t* lb = std::lower_bound(slots + ecells_.start[c], slots + ecells_.start[c + 1], k0);
+                const std::uint32_t* le = std::lower_bound(lb, slots + ecells_.start[c + 1], k1);
+                // pre-filter (branch-free): within the largest support of the fluid, a superset
+                // of what the tests below keep
+                std::uint32_t nCand = 0;
+                for (const std::uint32_t* it = lb; it < le; ++it) {
+                    cand[nCand] = *it;
+                    nCand += norm2(slotCentre_[*it] - xj) < hR2;
+                }
+                for (std::uint32_t m = 0; m < nCand; ++m) {
+                    const std::uint32_t k = cand[m];
+                    const Vec<D> xs = slotCentre_[k];   // e_.centre[eOrder_[k]]
+                    // the gather's arithmetic, unchanged
+                    const Real r2 = norm2(xs - P.x[j]);
+                    Real w;
+                    if (!ownH[j]) {
+                        if (r2 >= R2) continue;
+                        w = kernelW(std::sqrt(r2)) * P.mass[j] / P.rho[j];
+                    } else {   // W(x_s - x_j, h_j) = s_j^D W(r s_j, h0), s_j = h0/h_j
+                        const Real sj = K_.h / P.h[j];
+                        const Real r = std::sqrt(r2) * sj;
+                        if (r >= K_.R) continue;
+                        const Real sD = sj * sj * sj;
+                        w = sD * kernelW(r) * P.mass[j] / P.rho[j];
+                    }
+                    swK[k] += w;
+                    swpK[k] += w * (p[j] + P.rho[j] * dot(g, xs - P.x[j]));
+                }
+            }
+        }
+#pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < nk; ++k) {
+            const Real sw = swK[k], swp = swpK[k];
+            if (sw > 0) {
+                const std::size_t s = eOrder_[k];
+                const Real ps = std::max(Real(0), swp / sw);
+                pS_[s] = ps;
+                if (ps > 0) rhoS_[s] = prm.rho0 * std::pow(ps * invB + 1, invGamma);
+            }
+        }
+    }
+
+    // p_s / rho_s^2 of the surface term, once per element (the same expression as per pair before)
+    pOverRho2S_.resize(ne);
+    for (std::size_t s = 0; s < ne; ++s) pOverRho2S_[s] = pS_[s] / (rhoS_[s] * rhoS_[s]);
 
     // 2-3. Surface terms and gamma per fluid particle.
     std::int64_t maxId = -1;   // in integers: a max through int -> double conversions was a latency chain
@@ -411,13 +469,22 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         // (docs/boundary-conditions.md "INTEGRAL", safeguard; IntegralSafeguardTest).
         Real dNear = d0, aNear = Ki.R;
         Vec<D> nNear = Vec<D>::zero();
-        egrid_.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t en) {
-            // 3-D: the row's slots possibly within reach, in slot order (slotReach2_), then the
+        // The element slots [b, en) (2-D: of a stencil row of the element grid; 3-D: entries of
+        // the particle's cell list, list[b .. en)), in slot order.
+        auto elementRange = [&](const std::uint32_t* list, std::uint32_t b, std::uint32_t en) {
+            // The sums in locals for the range, written back at its end, so that the compiler
+            // may keep them in registers (through the captured references each term could go
+            // through memory); the same operations in the same order.
+            Real defectL = defect, TL = T, dNearL = dNear, aNearL = aNear;
+            Vec<D> ggL = gg, SL = S, nNearL = nNear;
+            std::size_t npL = np, reusedL = reused;
+            // 3-D: the slots possibly within reach, in slot order (slotReach2_), then the
             // loop's own test (2-D: few candidates, the test alone is as fast)
             std::uint32_t nCand = en - b;
             if constexpr (D == 3) {
                 nCand = 0;
-                for (std::uint32_t k = b; k < en; ++k) {
+                for (std::uint32_t q = b; q < en; ++q) {
+                    const std::uint32_t k = list[q];
                     cand[nCand] = k;
                     nCand += norm2(xi - slotCentre_[k]) < slotReach2_[k];
                 }
@@ -426,7 +493,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                 const std::uint32_t k = D == 3 ? cand[m] : b + m;
                 const std::uint32_t s = eOrder_[k];
                 const Real reach2 = ownH[i] ? (Ki.R + elemRadius_[s]) * (Ki.R + elemRadius_[s]) : reach2_[s];
-                if (norm2(xi - e_.centre[s]) >= reach2) continue;   // no point of s within R
+                const Real dc2 = norm2(xi - e_.centre[s]);
+                if (dc2 >= reach2) continue;   // no point of s within R
                 const Vec<D>* v = e_.vertices[s].data();
                 // int_s W dS (eq. I-8) and c_s (eq. I-4) in closed form: 2-D
                 // IntegralSegmentClosedForm.h, 3-D IntegralTriangleClosedForm.h (both at once).
@@ -438,16 +506,16 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                     const Real ad = std::fabs(dot(xi - v[0], nS));
                     Real wInt = 0;
                     if (ad < Ki.R) {
-                        const Real T = std::sqrt(Ki.R * Ki.R - ad * ad);
+                        const Real Tc = std::sqrt(Ki.R * Ki.R - ad * ad);
                         const Vec2 tS{-nS[1], nS[0]};   // unit direction a -> b
                         Real F[2];
                         for (int k = 0; k < 2; ++k) {
                             const std::uint32_t id = edgeId_[2 * s + k];
                             if (id != noEdge && cTag[id] == tag) {
                                 F[k] = cW[id];
-                                ++reused;
+                                ++reusedL;
                             } else {
-                                F[k] = segmentCumulative(Ki, nCoef_, ad, T, dot(v[k] - xi, tS));
+                                F[k] = segmentCumulative(Ki, nCoef_, ad, Tc, dot(v[k] - xi, tS));
                                 if (id != noEdge) {
                                     cTag[id] = tag;
                                     cW[id] = F[k];
@@ -457,7 +525,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                         wInt = F[1] - F[0];
                     }
                     ggs = nS * wInt;
-                    if (exact) defect += gammaDefectSegmentClosed(Ki, nCoefM_, xi, v[0], v[1], nS);
+                    if (exact) defectL += gammaDefectSegmentClosed(Ki, nCoefM_, xi, v[0], v[1], nS);
                 } else {
                     // Between anchors (grad gamma only), a small element not next to the
                     // particle: the 7-point rule (IntegralTriangleQuadrature.h: within 1e-4 of
@@ -465,8 +533,21 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                     // once (buildElementGrid). Else the closed form.
                     const Real rS = elemRadius_[s];
                     Real wInt = 0;
-                    if (!exact && rS <= integral::gaussMaxRadiusOverH * Ki.h &&
-                        norm2(xi - e_.centre[s]) >= gaussNear2 * rS * rS) {
+                    if (!exact && rS <= integral::gaussMaxRadiusOverH * Ki.h && dc2 >= gaussNear2 * rS * rS) {
+                        // No point of the triangle within the support: its points lie in the disk
+                        // of radius rS about the centre in its plane, so no nearer to x_i than
+                        // sqrt(dn^2 + max(0, rho - rS)^2) (dn, rho: x_i's distances from the plane
+                        // and, in it, from the centre); the 7 points then all have W = 0 and the
+                        // rule 0 exactly, as would the terms below (+-0): skipped. The margin 1e-9
+                        // covers the round-off of the points and of the bound (docs/performance.md
+                        // "Eighth session").
+                        const Real dn = dot(xi - e_.centre[s], e_.normal[s]);
+                        const Real rho2 = dc2 - dn * dn;
+                        const Real gap = rho2 > rS * rS ? std::sqrt(rho2) - rS : Real(0);
+                        if (dn * dn + gap * gap >= Ki.R * Ki.R * (1 + Real(1e-9))) {
+                            ++npL;
+                            continue;
+                        }
                         wInt = wIntegralTriangleGauss7Points(Ki, nW, xi, gaussPoints_[k], e_.area[s]);
                     } else {
                         // Edge by edge; an edge shared with a coplanar element already done for
@@ -486,7 +567,7 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                                 if (id != noEdge && cTag[id] == tag) {
                                     pw = -cW[id];
                                     pc = -cC[id];
-                                    ++reused;
+                                    ++reusedL;
                                 } else {
                                     edgeIntegralsClosed(Ki, triCounts_, f, w[k], pw, pc);
                                     if (id != noEdge) {
@@ -502,23 +583,38 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                             wInt += f.pInf * theta;
                             sumC += f.phiInf * theta;
                         }
-                        if (exact && f.inReach) defect += triangleDefect(Ki, f, sumC);
+                        if (exact && f.inReach) defectL += triangleDefect(Ki, f, sumC);
                     }
                     ggs = e_.normal[s] * wInt;
                 }
-                gg += ggs;
+                ggL += ggs;
                 const Real rs = rhoS_[s];
-                S += ggs * (rs * (pri + pS_[s] / (rs * rs)));
-                T += dot(ui, ggs);   // u_s = 0: fixed walls
+                SL += ggs * (rs * (pri + pOverRho2S_[s]));
+                TL += dot(ui, ggs);   // u_s = 0: fixed walls
                 const Real ds = dot(xi - v[0], e_.normal[s]);
-                if (std::fabs(ds) < aNear && footOnElement<D>(xi, v, e_.normal[s], ds)) {
-                    aNear = std::fabs(ds);
-                    dNear = ds;
-                    nNear = e_.normal[s];
+                if (std::fabs(ds) < aNearL && footOnElement<D>(xi, v, e_.normal[s], ds)) {
+                    aNearL = std::fabs(ds);
+                    dNearL = ds;
+                    nNearL = e_.normal[s];
                 }
-                ++np;
+                ++npL;
             }
-        });
+            defect = defectL;
+            T = TL;
+            dNear = dNearL;
+            aNear = aNearL;
+            gg = ggL;
+            S = SL;
+            nNear = nNearL;
+            np = npL;
+            reused = reusedL;
+        };
+        if constexpr (D == 3) {
+            const std::size_t c = ecells_.cellOf(xi);
+            elementRange(ecells_.slot.data(), ecells_.start[c], ecells_.start[c + 1]);
+        } else {
+            egrid_.forEachNeighbourRange(xi, [&](std::uint32_t b, std::uint32_t en) { elementRange(nullptr, b, en); });
+        }
         Real gam;
         if (exact) gam = 1 - defect;
         else gam = gammaById_[id] + Real(0.5) * dot(gradById_[id] + gg, xi - xById_[id]);

@@ -10,7 +10,8 @@
 //        p_s = max(0, sum_j V_j W_sj (p_j + rho_j g.(x_s - x_j)) / sum_j V_j W_sj),
 //        rho_s = rho0 (p_s / B + 1)^(1/gamma)            (the equation of state inverted)
 //   2. for every fluid particle i, over the elements within its support (a cell grid over the
-//      element centres, built once: the elements do not move):
+//      element centres, built once: the elements do not move; in 3-D per-cell candidate lists,
+//      boundary/IntegralElementCells.h, which also serve step 1 as a scatter from the fluid):
 //        grad gamma_is (eq. I-7), and the surface terms (eqs. I-9, I-10)
 //          S_i = sum_s rho_s (p_i^+/rho_i^2 + p_s/rho_s^2) grad gamma_is,  p_i^+ = max(p_i, 0)
 //          T_i = sum_s (u_i - u_s) . grad gamma_is
@@ -36,6 +37,7 @@
 // whenever its h changed since the last one. Particles at h0 take the code path and the
 // arithmetic of the uniform pass unchanged.
 
+#include "boundary/IntegralElementCells.h"
 #include "boundary/IntegralElements.h"
 #include "boundary/IntegralGaussPoints.h"
 #include "boundary/IntegralKernel.h"
@@ -125,12 +127,17 @@ private:
     std::vector<integral::TriangleGaussPoints> gaussPoints_;
     // 3-D, per sorted slot: the element's centre and (R_grid + radius)^2 (1 + 1e-9), R_grid the support
     // the grid reaches (>= every particle's own): a branch-free pre-filter of the slots of a
-    // stencil row into candBuf_ (per thread), a superset of those the element loop keeps (it
-    // applies its own test after, unchanged), so that the row's slots cost no mispredicted branch;
-    // the 3-D wall-pressure step pre-filters its rows of fluid particles (fluidX_) into the same buffers.
+    // particle's cell list (2-D: none) into candBuf_ (per thread), a superset of those the element
+    // loop keeps (it applies its own test after, unchanged), so that they cost no mispredicted branch;
+    // the 3-D wall-pressure scatter pre-filters each fluid particle's list (from fluidX_) into the same buffers.
     std::vector<Vec<D>> slotCentre_;
     std::vector<Real> slotReach2_;
     std::vector<std::vector<std::uint32_t>> candBuf_;
+    // 3-D: per cell of a grid of half the element grid's cells, the slots whose reach meets the
+    // cell, increasing (IntegralElementCells.h): a particle's candidates instead of the 27 cells
+    integral::ElementCells ecells_;
+    // 3-D wall pressure: the Shepard sums per slot, scattered from the fluid particles
+    std::vector<Real> swK_, swpK_;
     // 3-D: edges shared by two coplanar elements (the other element traverses them the other
     // way): edgeId_[3 s + k] numbers edge k of element s (noEdge: not shared). An edge's
     // contribution is computed once per particle and negated for the second element
@@ -155,6 +162,7 @@ private:
     std::int64_t evaluations_ = 0;
 
     std::vector<Real> pS_, rhoS_;            // per element
+    std::vector<Real> pOverRho2S_;           // per element: p_s / rho_s^2, once per update (the surface term's)
     std::vector<std::uint32_t> fluidStart_, fluidIdx_;   // the fluid particles of each particle cell
     std::vector<Vec<D>> fluidX_;             // 3-D: their positions, in the same order (the pre-filter's)
     bool wallLists_ = false;                 // and the wall particles of each cell (setWallLists)
