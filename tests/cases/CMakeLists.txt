@@ -782,14 +782,17 @@ sph_case_check(target_refinement_integralWalls2D_tankForce refinement_integralWa
 # INTEGRAL walls (about 50 s of one core): mass to 1e-12 through the splits, fluid inside the
 # tank, and the pressure on the coarse line (x = 0.5) and the mixed line (x = 1.5). At this
 # h/dp (1.3) INTEGRAL rings in the column for any resolution: the uniform INTEGRAL run of the same
-# case (no refinementDict, the default wall-lattice form, eqs. I-9w, I-10w) is 28.5 % off
-# hydrostatic at 1 s and 13.3 / 16.3 / 5.8 / 6.8 % (x = 1.5) at 2 / 3 / 4 / 5 s (worst from 2 s
-# on, both lines: 16.3 %); this VR1 run, with the same form at each particle's h, 30.9 / 6.7 /
-# 13.1 / 3.7 / 15.0 % at 1-5 s (x = 1.5) and 17.84 % on x = 0.5 at 5 s (worst from 2 s on:
-# 17.8 %, as the uniform run; with the symmetric form before: 59 / 11 / 16 / 6 / 19 % and 23.45 %;
-# VR1 + DBC: 4.59 %, 3.36 %). The physics bound is 1.5 x the uniform INTEGRAL run's worst error
-# from 2 s on (16.3 % -> 25 %; was 30 %): a guard on the ringing, not the issue's goal; the
-# issue's 5 % is `target` (fails: 15.0 % at 5 s).
+# case (no refinementDict, the default wall-lattice form, eqs. I-9w, I-10w, with the coverage guard
+# of 3574e7c) is 14.0 % off hydrostatic at 1 s and 11.8 / 7.9 / 8.3 / 8.9 % (x = 1.5) at 2 / 3 / 4 /
+# 5 s (worst from 2 s on, both lines: 11.8 %); this VR1 run, with the same form at each particle's
+# h, 17.5 / 3.7 / 11.2 / 5.9 / 10.9 % at 1-5 s (x = 1.5) and 11.09 % on x = 0.5 at 5 s (worst from
+# 2 s on: 11.5 %; docs/boundary-conditions.md, "INTEGRAL with variable resolution"). With the old
+# guard on |d| (session 7): uniform 28.5 % at 1 s, 13.3 / 16.3 / 5.8 / 6.8 % at 2-5 s (worst 16.3 %),
+# VR1 30.9 / 6.7 / 13.1 / 3.7 / 15.0 % and 17.84 % on x = 0.5 at 5 s (worst 17.8 %); with the
+# symmetric form before: 59 / 11 / 16 / 6 / 19 % and 23.45 %; VR1 + DBC: 4.59 %, 3.36 %. The physics
+# bound is 1.5 x the uniform INTEGRAL run's worst error from 2 s on with the old guard (16.3 % ->
+# 25 %; was 30 %): a guard on the ringing, not the issue's goal; the issue's 5 % is `target`
+# (fails: 10.9 % at 5 s; 15.0 % with the old guard).
 add_test(NAME physics_stillWater2D_VR1_integral COMMAND ${S}/runVariant.sh ${W}/physics_stillWater2D_VR1_integral
   ${T}/stillWater/stillWater2D VR1 system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05
   system/controlDict:writeInterval=1)
