@@ -252,6 +252,22 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
         const Real q = r * K_.invH;
         return q >= K_.qR ? Real(0) : integral::horner(K_.w[K_.piece(q)], nWs, q);
     };
+    // fluid particle j's Shepard weight W(x_s - x_j, h_j) V_j at squared distance r2 from an
+    // element centre (false beyond its support); with its own h_j, s_j^D W(r s_j, h0), s_j = h0/h_j
+    auto shepardWeight = [&](std::uint32_t j, Real r2, Real& w) {
+        if (!ownH[j]) {
+            if (r2 >= R2) return false;
+            w = kernelW(std::sqrt(r2)) * P.mass[j] / P.rho[j];
+            return true;
+        }
+        const Real sj = K_.h / P.h[j];
+        const Real r = std::sqrt(r2) * sj;
+        if (r >= K_.R) return false;
+        Real sD = sj * sj;
+        if constexpr (D == 3) sD *= sj;
+        w = sD * kernelW(r) * P.mass[j] / P.rho[j];
+        return true;
+    };
     // The sums per element: 3-D by scatter from the fluid particles (below), 2-D gathered here
     // from the element's stencil rows.
     const std::size_t neGather = D == 2 ? ne : 0;
@@ -270,19 +286,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
             const std::uint32_t qb = fStart[r + lo[0]], qe = fStart[r + hi[0] + 1];
             for (std::uint32_t q = qb; q < qe; ++q) {   // 2-D: few candidates, no pre-filter
                 const std::uint32_t j = fIdx[q];
-                const Real r2 = norm2(xs - P.x[j]);
                 Real w;
-                if (!ownH[j]) {
-                    if (r2 >= R2) continue;
-                    w = kernelW(std::sqrt(r2)) * P.mass[j] / P.rho[j];
-                } else {   // W(x_s - x_j, h_j) = s_j^D W(r s_j, h0), s_j = h0/h_j
-                    const Real sj = K_.h / P.h[j];
-                    const Real r = std::sqrt(r2) * sj;
-                    if (r >= K_.R) continue;
-                    Real sD = sj * sj;
-                    if constexpr (D == 3) sD *= sj;
-                    w = sD * kernelW(r) * P.mass[j] / P.rho[j];
-                }
+                if (!shepardWeight(j, norm2(xs - P.x[j]), w)) continue;
                 sw += w;
                 swp += w * (p[j] + P.rho[j] * dot(g, xs - P.x[j]));
             }
@@ -340,18 +345,8 @@ const IntegralInput<D>& IntegralBoundary<D>::update(const ParticleSet<D>& P, con
                     const std::uint32_t k = cand[m];
                     const Vec<D> xs = slotCentre_[k];   // e_.centre[eOrder_[k]]
                     // the gather's arithmetic, unchanged
-                    const Real r2 = norm2(xs - P.x[j]);
                     Real w;
-                    if (!ownH[j]) {
-                        if (r2 >= R2) continue;
-                        w = kernelW(std::sqrt(r2)) * P.mass[j] / P.rho[j];
-                    } else {   // W(x_s - x_j, h_j) = s_j^D W(r s_j, h0), s_j = h0/h_j
-                        const Real sj = K_.h / P.h[j];
-                        const Real r = std::sqrt(r2) * sj;
-                        if (r >= K_.R) continue;
-                        const Real sD = sj * sj * sj;
-                        w = sD * kernelW(r) * P.mass[j] / P.rho[j];
-                    }
+                    if (!shepardWeight(j, norm2(xs - P.x[j]), w)) continue;
                     swK[k] += w;
                     swpK[k] += w * (p[j] + P.rho[j] * dot(g, xs - P.x[j]));
                 }
