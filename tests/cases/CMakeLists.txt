@@ -790,9 +790,9 @@ sph_case_check(target_refinement_integralWalls2D_tankForce refinement_integralWa
 # guard on |d| (session 7): uniform 28.5 % at 1 s, 13.3 / 16.3 / 5.8 / 6.8 % at 2-5 s (worst 16.3 %),
 # VR1 30.9 / 6.7 / 13.1 / 3.7 / 15.0 % and 17.84 % on x = 0.5 at 5 s (worst 17.8 %); with the
 # symmetric form before: 59 / 11 / 16 / 6 / 19 % and 23.45 %; VR1 + DBC: 4.59 %, 3.36 %. The physics
-# bound is 1.5 x the uniform INTEGRAL run's worst error from 2 s on with the old guard (16.3 % ->
-# 25 %; was 30 %): a guard on the ringing, not the issue's goal; the issue's 5 % is `target`
-# (fails: 10.9 % at 5 s; 15.0 % with the old guard).
+# bound is 1.5 x the uniform INTEGRAL run's worst error from 2 s on (coverage guard: 11.8 % -> 18 %;
+# 25 % with the old guard's 16.3 %, 30 % before): a guard on the ringing, not the issue's goal; the
+# issue's 5 % is `target` (fails: 10.9 % at 5 s; 15.0 % with the old guard).
 add_test(NAME physics_stillWater2D_VR1_integral COMMAND ${S}/runVariant.sh ${W}/physics_stillWater2D_VR1_integral
   ${T}/stillWater/stillWater2D VR1 system/sphSchemes:boundary=integral system/preProcessDict:dp=0.05
   system/controlDict:writeInterval=1)
@@ -803,8 +803,8 @@ sph_case_check(physics_stillWater2D_VR1_integral_mass physics_stillWater2D_VR1_i
 sph_case_check(physics_stillWater2D_VR1_integral_inside physics_stillWater2D_VR1_integral physics
   $<TARGET_FILE:sphCheck> inside ${W}/physics_stillWater2D_VR1_integral 0 0 2 2)
 sph_case_check(physics_stillWater2D_VR1_integral_coarseLine physics_stillWater2D_VR1_integral physics
-  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 0.5 0.25 1)
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 0.5 0.18 1)
 sph_case_check(physics_stillWater2D_VR1_integral_mixedLine physics_stillWater2D_VR1_integral physics
-  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 1.5 0.25 1)
+  $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 1.5 0.18 1)
 sph_case_check(target_stillWater2D_VR1_integral_mixedLine physics_stillWater2D_VR1_integral target
   $<TARGET_FILE:sphCheck> hydrostaticVR ${W}/physics_stillWater2D_VR1_integral 5 1.5 0.05 0.02)
